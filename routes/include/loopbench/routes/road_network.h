@@ -1,0 +1,89 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loopbench/common/pose2.h"
+#include "loopbench/common/world_view.h"
+
+namespace loopbench::routes {
+
+/// What a lane is for, from SUMO's allow/disallow classes.
+enum class LaneType : std::uint8_t { kDriving, kSidewalk, kBike, kParking, kShoulder, kOther };
+
+/// One lane of a SUMO network, in the world frame (the net's own coordinates).
+struct Lane {
+  std::string id;            ///< SUMO lane id, e.g. "e3_1".
+  std::string edge_id;       ///< SUMO edge id.
+  int index{0};              ///< 0 is the rightmost lane of its edge.
+  LaneType type{LaneType::kDriving};
+  bool internal{false};      ///< Inside a junction (SUMO internal edge, id starts with ':').
+  std::vector<Vec2> shape;   ///< Centre line, in driving direction, at least two points.
+  double width{3.2};         ///< m.
+  double speed_limit{13.89}; ///< m/s.
+  double length{0.0};        ///< m, along the shape.
+};
+
+/// A directed lane-to-lane connection (through a junction, via an internal lane when present).
+struct Connection {
+  int from_lane{-1};             ///< Index into RoadNetwork::lanes().
+  int to_lane{-1};
+  int via_lane{-1};              ///< Internal lane through the junction, -1 when none.
+  char direction{'s'};           ///< SUMO dir: s, l, r, t (turn), L, R (partial).
+  std::string signal_id;         ///< Controlling traffic light, empty when none.
+  int link_index{-1};
+};
+
+/// Where a point lies relative to a lane.
+struct LanePosition {
+  int lane{-1};                 ///< Index into RoadNetwork::lanes().
+  double s{0.0};                ///< m along the lane from its start.
+  double lateral{0.0};          ///< m, positive to the left of the centre line.
+  double distance{0.0};         ///< m, |lateral| clamped at the lane ends (point-to-polyline).
+  double heading_difference{0.0};  ///< rad, query heading minus lane heading, wrapped.
+  Pose2 projection;             ///< Closest centre-line point and lane heading there.
+};
+
+/// A SUMO road network: lanes, connections and signals. Immutable after Load.
+class RoadNetwork {
+ public:
+  /// Reads a SUMO .net.xml.
+  /// @throws InputError naming the file, the element and the reason when the file is missing,
+  /// malformed, or from a SUMO newer than the installed one.
+  static RoadNetwork Load(const std::filesystem::path& net_file);
+
+  RoadNetwork();
+  ~RoadNetwork();
+  RoadNetwork(RoadNetwork&&) noexcept;
+  RoadNetwork& operator=(RoadNetwork&&) noexcept;
+
+  const std::filesystem::path& file() const;
+  const std::vector<Lane>& lanes() const;
+  const std::vector<Connection>& connections() const;
+  /// Index of the lane with this SUMO id, or -1.
+  int FindLane(const std::string& lane_id) const;
+  /// Lane positions of lanes leaving `lane` (connections from it), in file order.
+  std::vector<const Connection*> ConnectionsFrom(int lane) const;
+
+  /// The closest lane of the given type to `pose` (heading used only for heading_difference),
+  /// or nullopt when the network has no lane of that type.
+  std::optional<LanePosition> NearestLane(const Pose2& pose,
+                                          LaneType type = LaneType::kDriving) const;
+
+  /// The stop line of every signalised connection's incoming lane, one per (signal, link index).
+  std::vector<StopLine> StopLines() const;
+
+  /// The net's <location netOffset>: net = original + offset.
+  Vec2 net_offset() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace loopbench::routes
