@@ -1,0 +1,1 @@
+# Built-in towns: filled in by the routes implementation.
