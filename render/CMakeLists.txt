@@ -1,1 +1,1 @@
-# Filled in by its implementation.
+# Filled in by its implementation (cameras: issue 7).

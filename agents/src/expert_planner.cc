@@ -1,0 +1,103 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include "expert_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace loopbench::agents {
+
+void ExpertPlanner::Reset(std::uint64_t /*seed*/) { follower_ = RouteFollower{}; }
+
+VehicleControl ExpertPlanner::Step(const Observation& observation) {
+  const DenseRoute& route = *observation.dense_route;
+  const EgoState& ego = observation.ego;
+  follower_.UpdateIndex(route, ego);
+  const double speed = ego.forward_speed();
+  const double desired_speed = follower_.CurveSpeed(route);
+  const double acceleration = IdmAcceleration(speed, desired_speed, FindLeader(observation));
+  VehicleControl control = AccelerationToControl(acceleration, speed);
+  // Hold still firmly once stopped behind something, instead of creeping.
+  if (speed < 0.3 && acceleration < 0.0) control.brake = 1.0;
+  control.steer = follower_.PurePursuitSteer(route, ego);
+  return control;
+}
+
+ExpertPlanner::Leader ExpertPlanner::FindLeader(const Observation& observation) const {
+  const auto& points = observation.dense_route->points;
+  const EgoState& ego = observation.ego;
+  const size_t start = follower_.index();
+  const double ego_half_length = ego.length / 2.0;
+  // Arc length from the ego's route point: the ego centre is near points[start].
+  const double ego_offset = ego.pose.ToLocal(points[start].pose.position).x;
+  Leader leader;
+
+  const auto consider = [&](double arc, double half_length, double along_speed) {
+    const double gap = arc + ego_offset - ego_half_length - half_length;
+    if (gap < leader.gap) leader = {std::max(gap, 0.0), along_speed};
+  };
+
+  if (params_.react_to_actors && observation.actors != nullptr) {
+    for (const ActorView& actor : *observation.actors) {
+      if (Distance(actor.pose.position, ego.pose.position) > params_.horizon + 10.0) continue;
+      const Vec2 predicted = actor.pose.position + actor.velocity * params_.prediction_time;
+      const double reach = params_.corridor_half_width + actor.width / 2.0;
+      double arc = 0.0;
+      for (size_t i = start; i < points.size() && arc < params_.horizon; ++i) {
+        if (i > start) arc += Distance(points[i - 1].pose.position, points[i].pose.position);
+        const Vec2 p = points[i].pose.position;
+        if (Distance(actor.pose.position, p) < reach || Distance(predicted, p) < reach) {
+          // Behind the ego's front bumper is not ahead (a car beside or behind us).
+          if (arc + ego_offset <= ego_half_length * 0.5) break;
+          consider(arc, actor.length / 2.0, Dot(actor.velocity, points[i].pose.Forward()));
+          break;
+        }
+      }
+    }
+  }
+
+  if (params_.react_to_lights && observation.stop_lines != nullptr) {
+    const double speed = std::max(ego.forward_speed(), 0.0);
+    for (size_t k = 0; k < observation.stop_lines->size(); ++k) {
+      const StopLine& line = (*observation.stop_lines)[k];
+      const SignalState state = (*observation.signals)[k];
+      if (state != SignalState::kRed && state != SignalState::kYellow) continue;
+      const Vec2 middle = (line.left + line.right) * 0.5;
+      if (Distance(middle, ego.pose.position) > params_.horizon + 10.0) continue;
+      double arc = 0.0;
+      for (size_t i = start; i < points.size() && arc < params_.horizon; ++i) {
+        if (i > start) arc += Distance(points[i - 1].pose.position, points[i].pose.position);
+        const bool aligned =
+            std::abs(WrapAngle(points[i].pose.heading - line.lane_heading)) < std::numbers::pi / 4;
+        if (!aligned || Distance(points[i].pose.position, middle) > 2.0) continue;
+        const double gap = arc + ego_offset - ego_half_length - 0.5;
+        // Already over the line, or a yellow we cannot stop for comfortably: go on.
+        const bool catchable = gap > speed * speed / (2.0 * 4.0);
+        if (gap > -0.5 && (state == SignalState::kRed || catchable)) {
+          if (gap < leader.gap) leader = {std::max(gap, 0.0), 0.0};
+        }
+        break;
+      }
+    }
+  }
+  return leader;
+}
+
+double ExpertPlanner::IdmAcceleration(double speed, double desired_speed,
+                                      const Leader& leader) const {
+  const double v = std::max(speed, 0.0);
+  const double v0 = std::max(desired_speed, 0.1);
+  double acceleration = params_.max_acceleration * (1.0 - std::pow(v / v0, 4));
+  if (leader.gap < 1e8) {
+    const double closing = v - leader.speed;
+    const double desired_gap =
+        params_.min_gap + v * params_.time_headway +
+        v * closing / (2.0 * std::sqrt(params_.max_acceleration * params_.comfortable_braking));
+    const double gap = std::max(leader.gap, 0.1);
+    acceleration -= params_.max_acceleration * std::pow(std::max(desired_gap, 0.0) / gap, 2);
+  }
+  return std::clamp(acceleration, -kMaxBraking, params_.max_acceleration);
+}
+
+}  // namespace loopbench::agents

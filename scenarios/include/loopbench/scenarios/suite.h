@@ -1,0 +1,59 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "loopbench/common/pose2.h"
+#include "loopbench/common/world_view.h"
+
+namespace loopbench::scenarios {
+
+/// A scripted actor that waits at its spawn pose and, once the ego comes within
+/// `trigger_distance` of that pose, drives straight along its heading at constant `speed`.
+struct ScriptedActorSpec {
+  ActorKind kind{ActorKind::kVehicle};
+  Pose2 pose;                   ///< Spawn pose, net frame; heading in radians.
+  double length{4.5};           ///< m.
+  double width{1.9};            ///< m.
+  double speed{0.0};            ///< m/s once triggered.
+  double trigger_distance{0.0}; ///< m; 0 starts at tick 0.
+};
+
+/// One episode of a suite: a route on a town, its actors and seeds. Immutable.
+struct EpisodeSpec {
+  std::string route_id;
+  int index{0};                          ///< Position in the suite, from 0.
+  std::filesystem::path town;            ///< The .net.xml.
+  std::string town_name;
+  std::vector<Vec2> keypoints;           ///< Net frame.
+  std::vector<ScriptedActorSpec> actors;
+  int background_vehicles{0};
+  std::uint64_t seed{0};                 ///< Derived from the suite seed and the route id.
+  std::string source;                    ///< "file:line" of the route, for messages.
+};
+
+/// A suite: the list of episodes a run evaluates. Immutable after loading.
+struct Suite {
+  std::string name;
+  std::filesystem::path file;
+  std::uint64_t seed{0};
+  std::vector<EpisodeSpec> episodes;
+};
+
+/// Reads a suite YAML file (format: scenarios/suites/README.md). Strict: unknown keys, wrong
+/// types and missing fields are errors.
+/// @throws InputError with file, line:column and the reason.
+Suite LoadSuite(const std::filesystem::path& file);
+
+/// A built-in suite by name (scenarios/suites/<name>.yaml) or a suite file path.
+/// @throws InputError listing the built-in suites when it is neither.
+std::filesystem::path ResolveSuite(const std::string& name_or_path);
+
+/// The suite `loopbench run` uses when --suite is omitted.
+inline constexpr const char* kDefaultSuite = "town01_default";
+
+}  // namespace loopbench::scenarios
