@@ -1,0 +1,115 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include <gtest/gtest.h>
+
+#include "baseline_planners.h"
+#include "expert_planner.h"
+#include "loopbench/agents/planner.h"
+#include "loopbench/common/error.h"
+
+namespace loopbench::agents {
+namespace {
+
+class ExpertTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (int i = 0; i <= 300; ++i) {
+      route_.points.push_back({{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, 13.89});
+    }
+    observation_.dense_route = &route_;
+    observation_.actors = &actors_;
+    observation_.stop_lines = &stop_lines_;
+    observation_.signals = &signals_;
+  }
+
+  void SetEgo(double x, double speed, double y = 0.0, double heading = 0.0) {
+    observation_.ego.pose = {{x, y}, heading};
+    observation_.ego.velocity = UnitVector(heading) * speed;
+  }
+
+  DenseRoute route_;
+  std::vector<ActorView> actors_;
+  std::vector<StopLine> stop_lines_;
+  std::vector<SignalState> signals_;
+  Observation observation_;
+};
+
+TEST_F(ExpertTest, AcceleratesOnAnEmptyRoad) {
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(10.0, 5.0);
+  const VehicleControl control = expert.Step(observation_);
+  EXPECT_GT(control.throttle, 0.1);
+  EXPECT_EQ(control.brake, 0.0);
+  EXPECT_NEAR(control.steer, 0.0, 1e-9);
+}
+
+TEST_F(ExpertTest, BrakesForAStoppedCarAheadInItsLane) {
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(10.0, 10.0);
+  ActorView car;
+  car.id = ActorId{1};
+  car.pose = {{30.0, 0.0}, 0.0};
+  actors_.push_back(car);
+  const VehicleControl control = expert.Step(observation_);
+  EXPECT_GT(control.brake, 0.3);
+  EXPECT_EQ(control.throttle, 0.0);
+}
+
+TEST_F(ExpertTest, IgnoresACarInTheNextLaneAndACarBehind) {
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(10.0, 10.0);
+  ActorView beside;
+  beside.id = ActorId{1};
+  beside.pose = {{25.0, 3.5}, 0.0};  // the lane to the left
+  ActorView behind;
+  behind.id = ActorId{2};
+  behind.pose = {{2.0, 0.0}, 0.0};
+  actors_ = {beside, behind};
+  EXPECT_EQ(expert.Step(observation_).brake, 0.0);
+}
+
+TEST_F(ExpertTest, StopsAtARedLightAndGoesOnGreen) {
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(10.0, 8.0);
+  stop_lines_.push_back({"tls", 0, "lane", {40.0, 1.75}, {40.0, -1.75}, 0.0});
+  signals_ = {SignalState::kRed};
+  EXPECT_GT(expert.Step(observation_).brake, 0.1);
+  signals_ = {SignalState::kGreen};
+  EXPECT_GT(expert.Step(observation_).throttle, 0.0);
+}
+
+TEST_F(ExpertTest, SteersLeftWhenRightOfTheRoute) {
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(10.0, 5.0, -1.0);  // one metre right of the centre line
+  EXPECT_LT(expert.Step(observation_).steer, 0.0);  // CARLA: negative steer turns left
+}
+
+TEST_F(ExpertTest, LaneFollowDoesNotReactToACarAhead) {
+  LaneFollowPlanner blind;
+  blind.Reset(0);
+  SetEgo(10.0, 5.0);
+  ActorView car;
+  car.id = ActorId{1};
+  car.pose = {{20.0, 0.0}, 0.0};
+  actors_.push_back(car);
+  EXPECT_GT(blind.Step(observation_).throttle, 0.0);
+}
+
+TEST(PlannerRegistry, KnowsTheBuiltInsAndNamesThemWhenAskedForAnUnknownOne) {
+  EXPECT_NE(MakePlanner("expert"), nullptr);
+  try {
+    MakePlanner("uniad");
+    FAIL() << "an unknown planner must be refused";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("expert"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("uniad"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace loopbench::agents

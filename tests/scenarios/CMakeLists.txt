@@ -1,0 +1,1 @@
+loopbench_add_test(scenarios_test SOURCES suite_test.cc DEPS loopbench::scenarios LABEL unit)
