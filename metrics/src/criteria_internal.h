@@ -1,0 +1,157 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The individual Bench2Drive criteria RouteEvaluator folds together. Each one mirrors one class
+// of scenario_runner's atomic_criteria.py (Bench2Drive fork) on the 2D trace.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loopbench/common/route.h"
+#include "loopbench/common/trace.h"
+#include "loopbench/metrics/criteria.h"
+
+namespace loopbench::metrics::internal {
+
+/// One traffic event: the infraction key it is listed under, its message and its penalty
+/// coefficient (1.0 when it does not penalise).
+struct CriterionEvent {
+  std::string key;
+  std::string message;
+  double coefficient{1.0};
+};
+
+/// Cumulative arc length at each route point, metres (accum[0] == 0).
+std::vector<double> AccumulatedMeters(const DenseRoute& route);
+
+/// Bench2Drive's passed-waypoint rule: for index in [idx, min(idx + window + 1, N)), the ego has
+/// passed the point when (ego - point) . point_forward > 0, and idx becomes that index.
+class PassedWaypointTracker {
+ public:
+  PassedWaypointTracker(const DenseRoute& route, int window);
+  void Update(Vec2 ego_position);
+  std::size_t index() const { return index_; }
+
+ private:
+  std::vector<Vec2> positions_;
+  std::vector<Vec2> forwards_;
+  std::size_t window_;
+  std::size_t index_{0};
+};
+
+/// RouteCompletionTest: RC in percent, rounded to 2 decimals; SUCCESS at > 99 % and < 10 m.
+class RouteCompletionCriterion {
+ public:
+  RouteCompletionCriterion(const DenseRoute& route, const CriteriaParams& params);
+  /// Returns true on the tick the route is completed.
+  bool Update(Vec2 ego_position);
+  double route_completion() const { return route_completion_; }
+  bool completed() const { return completed_; }
+
+ private:
+  PassedWaypointTracker tracker_;
+  std::vector<double> accum_percent_;
+  Vec2 target_;
+  double threshold_;
+  double end_distance_;
+  double route_completion_{0.0};
+  bool completed_{false};
+};
+
+/// InRouteTest(offroad_max=30): fails at >= offroad_max from the closest point of
+/// [cur, cur + 5], or when the route distance advanced while >= offroad_max / 2 away exceeds
+/// 30 % of the route.
+class RouteDeviationCriterion {
+ public:
+  RouteDeviationCriterion(const DenseRoute& route, const CriteriaParams& params);
+  /// Returns true on the tick the ego deviates.
+  bool Update(Vec2 ego_position);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+
+ private:
+  static constexpr std::size_t kWindow = 5;
+  static constexpr double kMaxRoutePercentage = 30.0;
+  std::vector<Vec2> positions_;
+  std::vector<double> accum_meters_;
+  double offroad_max_;
+  double offroad_min_;
+  std::size_t current_index_{0};
+  double out_route_distance_{0.0};
+  bool in_safe_route_{true};
+  bool failed_{false};
+  std::vector<CriterionEvent> events_;
+};
+
+/// ActorBlockedTest: speed < min_speed continuously for more than max_time.
+class BlockedCriterion {
+ public:
+  explicit BlockedCriterion(const CriteriaParams& params);
+  /// Returns true on the tick the ego counts as blocked.
+  bool Update(const TickRecord& tick);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+
+ private:
+  double min_speed_;
+  double max_time_;
+  std::optional<Tick> last_valid_tick_;  ///< The last tick the ego moved (or the start).
+  bool failed_{false};
+  std::vector<CriterionEvent> events_;
+};
+
+/// CollisionTest with Bench2Drive's de-duplication (slow ego, same id within 5 s, 5 m radius).
+class CollisionCriterion {
+ public:
+  explicit CollisionCriterion(const CriteriaParams& params);
+  void Update(const TickRecord& tick);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+
+ private:
+  CriteriaParams params_;
+  std::optional<ActorId> last_id_;
+  Tick last_tick_{0};
+  std::optional<Vec2> last_location_;
+  std::vector<CriterionEvent> events_;
+};
+
+/// RunningRedLightTest on the header's stop lines.
+class RedLightCriterion {
+ public:
+  RedLightCriterion(const std::vector<StopLine>& stop_lines, const CriteriaParams& params);
+  void Update(const TickRecord& tick);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+
+ private:
+  std::vector<StopLine> stop_lines_;
+  double coefficient_;
+  std::optional<std::size_t> last_red_line_;
+  std::vector<CriterionEvent> events_;
+};
+
+/// MinimumSpeedRouteTest(checkpoints=20): logs the ego's mean speed against the background's
+/// at every 1/20 of the route (no penalty), plus once at the end when progress > 95 %.
+class MinSpeedCriterion {
+ public:
+  static constexpr int kCheckpoints = 20;
+  MinSpeedCriterion(const DenseRoute& route, const CriteriaParams& params);
+  void Update(const TickRecord& tick);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+  /// The event the criterion adds when it terminates now, if any.
+  std::optional<CriterionEvent> TerminationEvent() const;
+
+ private:
+  CriterionEvent CheckpointEvent() const;
+
+  PassedWaypointTracker tracker_;
+  std::vector<double> accum_meters_;
+  double checkpoint_distance_;
+  double current_distance_{0.0};
+  double ego_speed_sum_{0.0};
+  double background_speed_sum_{0.0};
+  int speed_points_{0};
+  std::vector<CriterionEvent> events_;
+};
+
+}  // namespace loopbench::metrics::internal
