@@ -1,0 +1,2 @@
+loopbench_add_test(runner_integration_test SOURCES episode_test.cc
+  DEPS loopbench::runner loopbench::scenarios LABEL integration)
