@@ -1,1 +1,375 @@
-// Placeholder until implemented.
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include "sumo_traffic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wpedantic"
+#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
+#pragma GCC diagnostic ignored "-Woverloaded-virtual"
+#include <libsumo/libsumo.h>
+#pragma GCC diagnostic pop
+
+#include "loopbench/common/time.h"
+
+namespace loopbench::sim {
+namespace {
+
+// libsumo is one simulation per process; this is the process's claim on it.
+bool g_sumo_in_use = false;
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr char kEgoId[] = "ego";
+constexpr char kDefaultType[] = "DEFAULT_VEHTYPE";
+// SUMO's follower keeps this gap to the ego (DESIGN.md, Traffic).
+constexpr double kEgoMinGap = 2.5;
+// Destinations tried before a background vehicle settles for its origin edge alone.
+constexpr int kRouteAttempts = 10;
+
+// SUMO angle: degrees clockwise from north. Ours: radians counter-clockwise from east.
+double ToSumoAngle(double heading) {
+  double degrees = 90.0 - heading * kDegPerRad;
+  degrees = std::fmod(degrees, 360.0);
+  if (degrees < 0.0) degrees += 360.0;
+  return degrees;
+}
+double FromSumoAngle(double degrees) { return WrapAngle((90.0 - degrees) / kDegPerRad); }
+
+// SUMO places a vehicle by its front-bumper centre, we by the box centre.
+Vec2 FrontOf(const Pose2& centre, double length) {
+  return centre.position + centre.Forward() * (0.5 * length);
+}
+
+bool AllowsPassenger(const std::string& lane_id) {
+  const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane_id);
+  // An empty list means every class is allowed.
+  return allowed.empty() ||
+         std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
+}
+
+std::string LaneOf(const std::string& edge, int index) { return edge + "_" + std::to_string(index); }
+
+double MinDistanceToShape(const libsumo::TraCIPositionVector& shape, Vec2 point) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i + 1 < shape.value.size(); ++i) {
+    const Vec2 a{shape.value[i].x, shape.value[i].y};
+    const Vec2 b{shape.value[i + 1].x, shape.value[i + 1].y};
+    best = std::min(best, Distance(point, ProjectOntoSegment(point, a, b).point));
+  }
+  return best;
+}
+
+[[noreturn]] void RethrowAsRuntimeError(const std::exception& error) {
+  throw std::runtime_error(std::string("SUMO: ") + error.what());
+}
+
+}  // namespace
+
+SumoTraffic::SumoTraffic(const SumoTrafficParams& params, std::function<ActorId()> allocate_id)
+    : allocate_id_(std::move(allocate_id)),
+      random_(MixSeed(params.seed, std::string_view("sim.background"))),
+      background_target_(std::max(0, params.background_vehicles)) {
+  if (g_sumo_in_use) {
+    throw std::runtime_error("a World already exists in this process (libsumo allows one)");
+  }
+  g_sumo_in_use = true;
+  // SUMO finds its data (schemas, type maps) through SUMO_HOME.
+  setenv("SUMO_HOME", "/usr/share/sumo", /*overwrite=*/0);
+  const std::string step = std::to_string(kTickSeconds);
+  try {
+    libsumo::Simulation::start({"sumo",
+                                "--net-file", params.net_file.string(),
+                                "--step-length", step,
+                                "--default.action-step-length", step,
+                                "--seed", std::to_string(params.seed % 2147483647u),
+                                "--no-step-log", "true",
+                                "--no-warnings", "true",
+                                "--duration-log.disable", "true",
+                                "--collision.action", "none",
+                                "--time-to-teleport", "-1",
+                                "--xml-validation", "never"});
+  } catch (const std::exception& error) {
+    g_sumo_in_use = false;
+    RethrowAsRuntimeError(error);
+  }
+  try {
+    // Edges background traffic may use, sorted so that choices depend only on the seed.
+    for (const std::string& edge : libsumo::Edge::getIDList()) {
+      if (edge.empty() || edge[0] == ':') continue;  // internal (junction) edges
+      const int lanes = libsumo::Edge::getLaneNumber(edge);
+      bool usable = false;
+      for (int i = 0; i < lanes && !usable; ++i) usable = AllowsPassenger(LaneOf(edge, i));
+      if (usable) edges_.push_back(edge);
+    }
+    std::sort(edges_.begin(), edges_.end());
+    if (params.background_radius > 0.0) {
+      for (const std::string& edge : edges_) {
+        const double distance =
+            MinDistanceToShape(libsumo::Lane::getShape(LaneOf(edge, 0)), params.ego_start.position);
+        if (distance <= params.background_radius) origin_edges_.push_back(edge);
+      }
+    }
+    if (origin_edges_.empty()) origin_edges_ = edges_;
+
+    AddEgo(params);
+    SpawnBackground(/*initial=*/true);
+  } catch (const std::exception& error) {
+    libsumo::Simulation::close();
+    g_sumo_in_use = false;
+    RethrowAsRuntimeError(error);
+  }
+}
+
+SumoTraffic::~SumoTraffic() {
+  try {
+    libsumo::Simulation::close();
+  } catch (const std::exception&) {
+    // Nothing sensible to do while tearing down; the next start reports real trouble.
+  }
+  g_sumo_in_use = false;
+}
+
+void SumoTraffic::AddEgo(const SumoTrafficParams& params) {
+  const std::string type = "lb_ego_type";
+  libsumo::VehicleType::copy(kDefaultType, type);
+  libsumo::VehicleType::setLength(type, params.ego_length);
+  libsumo::VehicleType::setWidth(type, params.ego_width);
+  libsumo::VehicleType::setMinGap(type, kEgoMinGap);
+  ego_.sumo_id = kEgoId;
+  ego_.length = params.ego_length;
+  ego_.pose = params.ego_start;
+  const Vec2 front = FrontOf(params.ego_start, params.ego_length);
+  const libsumo::TraCIRoadPosition road =
+      libsumo::Simulation::convertRoad(front.x, front.y, false, "passenger");
+  const std::string route = "lb_route_ego";
+  libsumo::Route::add(route, {road.edgeID});
+  libsumo::Vehicle::add(kEgoId, route, type, "now", std::to_string(road.laneIndex),
+                        std::to_string(std::max(0.0, road.pos)), "0");
+  libsumo::Vehicle::setSpeedMode(kEgoId, 0);
+  libsumo::Vehicle::setLaneChangeMode(kEgoId, 0);
+}
+
+void SumoTraffic::AddMirrored(ActorId id, ActorKind kind, const Pose2& pose, double length,
+                              double width) {
+  try {
+    Mirrored mirrored;
+    mirrored.sumo_id = "lb_scripted_" + std::to_string(id.value);
+    mirrored.pose = pose;
+    mirrored.length = length;
+    const std::string type = mirrored.sumo_id + "_type";
+    libsumo::VehicleType::copy(kDefaultType, type);
+    libsumo::VehicleType::setLength(type, length);
+    libsumo::VehicleType::setWidth(type, width);
+    // Pedestrians and props mirrored as vehicles: traffic should still stop for them.
+    if (kind != ActorKind::kVehicle) libsumo::VehicleType::setMinGap(type, 1.0);
+    const Vec2 front = FrontOf(pose, length);
+    std::string edge = edges_.empty() ? std::string() : edges_.front();
+    try {
+      edge = libsumo::Simulation::convertRoad(front.x, front.y, false, "passenger").edgeID;
+    } catch (const libsumo::TraCIException&) {
+      // Off the road: any route will do, moveToXY(keepRoute=2) places it anyway.
+    }
+    const std::string route = "lb_route_" + mirrored.sumo_id;
+    libsumo::Route::add(route, {edge});
+    libsumo::Vehicle::add(mirrored.sumo_id, route, type, "now", "best", "base", "0");
+    libsumo::Vehicle::setSpeedMode(mirrored.sumo_id, 0);
+    libsumo::Vehicle::setLaneChangeMode(mirrored.sumo_id, 0);
+    mirrored_[id] = mirrored;
+  } catch (const libsumo::TraCIException& error) {
+    RethrowAsRuntimeError(error);
+  }
+}
+
+void SumoTraffic::RemoveMirrored(ActorId id) {
+  const auto it = mirrored_.find(id);
+  if (it == mirrored_.end()) return;
+  try {
+    libsumo::Vehicle::remove(it->second.sumo_id);
+  } catch (const libsumo::TraCIException&) {
+    // Already gone from SUMO (e.g. it left the network): nothing to undo.
+  }
+  mirrored_.erase(it);
+}
+
+void SumoTraffic::SetMirroredPose(ActorId id, const Pose2& pose, double speed) {
+  const auto it = mirrored_.find(id);
+  if (it == mirrored_.end()) return;
+  it->second.pose = pose;
+  it->second.speed = speed;
+}
+
+void SumoTraffic::SetEgo(const Pose2& pose, double speed) {
+  ego_.pose = pose;
+  ego_.speed = speed;
+}
+
+std::vector<std::string> SumoTraffic::RandomRoute(const std::string& origin) {
+  for (int attempt = 0; attempt < kRouteAttempts; ++attempt) {
+    const auto index = random_.UniformInt(0, static_cast<std::int64_t>(edges_.size()) - 1);
+    const std::string& destination = edges_[static_cast<std::size_t>(index)];
+    if (destination == origin) continue;
+    try {
+      const libsumo::TraCIStage stage = libsumo::Simulation::findRoute(origin, destination, kDefaultType);
+      if (!stage.edges.empty()) return stage.edges;
+    } catch (const libsumo::TraCIException&) {
+      // Unreachable destination: try another.
+    }
+  }
+  return {origin};
+}
+
+ActorId SumoTraffic::AddTrafficVehicle(const Pose2& pose, double speed) {
+  try {
+    const Vec2 front = FrontOf(pose, 5.0);
+    const libsumo::TraCIRoadPosition road =
+        libsumo::Simulation::convertRoad(front.x, front.y, false, "passenger");
+    const std::string sumo_id = "lb_traffic_" + std::to_string(next_sumo_index_++);
+    const std::string route = "lb_route_" + sumo_id;
+    libsumo::Route::add(route, RandomRoute(road.edgeID));
+    libsumo::Vehicle::add(sumo_id, route, kDefaultType, "now", std::to_string(road.laneIndex),
+                          std::to_string(std::max(0.0, road.pos)), std::to_string(std::max(0.0, speed)));
+    const ActorId id = allocate_id_();
+    driven_[id] = Driven{sumo_id, ActorKind::kVehicle, /*replace_on_arrival=*/false};
+    return id;
+  } catch (const libsumo::TraCIException& error) {
+    RethrowAsRuntimeError(error);
+  }
+}
+
+void SumoTraffic::SpawnBackground(bool initial) {
+  if (edges_.empty()) return;
+  int alive = 0;
+  for (const auto& [id, driven] : driven_) alive += driven.replace_on_arrival ? 1 : 0;
+  for (; alive < background_target_; ++alive) {
+    const auto index = random_.UniformInt(0, static_cast<std::int64_t>(origin_edges_.size()) - 1);
+    const std::string& origin = origin_edges_[static_cast<std::size_t>(index)];
+    const std::string sumo_id = "lb_bg_" + std::to_string(next_sumo_index_++);
+    const std::string route = "lb_route_" + sumo_id;
+    libsumo::Route::add(route, RandomRoute(origin));
+    // Spread along the origin edge (insertion waits if the spot is taken).
+    const double lane_length = libsumo::Lane::getLength(LaneOf(origin, 0));
+    const double depart_pos = random_.Uniform(std::min(5.0, lane_length), lane_length);
+    libsumo::Vehicle::add(sumo_id, route, kDefaultType, "now", "best", std::to_string(depart_pos),
+                          initial ? "max" : "desired");
+    driven_[allocate_id_()] = Driven{sumo_id, ActorKind::kVehicle, /*replace_on_arrival=*/true};
+  }
+}
+
+void SumoTraffic::PushMirrored(const Mirrored& mirrored) {
+  const Vec2 front = FrontOf(mirrored.pose, mirrored.length);
+  libsumo::Vehicle::moveToXY(mirrored.sumo_id, "", -1, front.x, front.y,
+                             ToSumoAngle(mirrored.pose.heading), /*keepRoute=*/2);
+  // SUMO has no reverse: a reversing actor is a standing one to the traffic.
+  libsumo::Vehicle::setSpeed(mirrored.sumo_id, std::max(0.0, mirrored.speed));
+}
+
+void SumoTraffic::Step() {
+  try {
+    PushMirrored(ego_);
+    for (const auto& [id, mirrored] : mirrored_) PushMirrored(mirrored);
+    libsumo::Simulation::step();
+    ReadActors();
+    SpawnBackground(/*initial=*/false);
+  } catch (const libsumo::TraCIException& error) {
+    RethrowAsRuntimeError(error);
+  } catch (const libsumo::FatalTraCIError& error) {
+    RethrowAsRuntimeError(error);
+  }
+}
+
+void SumoTraffic::ReadActors() {
+  const std::vector<std::string> arrived_list = libsumo::Simulation::getArrivedIDList();
+  const std::set<std::string> arrived(arrived_list.begin(), arrived_list.end());
+  const std::vector<std::string> on_net_list = libsumo::Vehicle::getIDList();
+  const std::set<std::string> on_net(on_net_list.begin(), on_net_list.end());
+
+  actors_.clear();
+  for (auto it = driven_.begin(); it != driven_.end();) {
+    Driven& driven = it->second;
+    if (arrived.count(driven.sumo_id) != 0) {
+      it = driven_.erase(it);
+      continue;
+    }
+    if (on_net.count(driven.sumo_id) != 0) {
+      if (!driven.seen) {
+        driven.length = libsumo::Vehicle::getLength(driven.sumo_id);
+        driven.width = libsumo::Vehicle::getWidth(driven.sumo_id);
+        driven.seen = true;
+      }
+      const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(driven.sumo_id);
+      const double heading = FromSumoAngle(libsumo::Vehicle::getAngle(driven.sumo_id));
+      const double speed = libsumo::Vehicle::getSpeed(driven.sumo_id);
+      ActorView view;
+      view.id = it->first;
+      view.kind = driven.kind;
+      view.pose.heading = heading;
+      view.pose.position = Vec2{front.x, front.y} - view.pose.Forward() * (0.5 * driven.length);
+      view.velocity = view.pose.Forward() * speed;
+      view.length = driven.length;
+      view.width = driven.width;
+      view.background = true;
+      actors_.push_back(view);
+    }
+    ++it;
+  }
+
+  // Pedestrians SUMO walks (nets with sidewalks and demand); ids in order of first sight.
+  std::vector<std::string> persons = libsumo::Person::getIDList();
+  std::sort(persons.begin(), persons.end());
+  std::map<std::string, ActorId> still_here;
+  for (const std::string& person : persons) {
+    auto known = pedestrians_.find(person);
+    const ActorId id = known != pedestrians_.end() ? known->second : allocate_id_();
+    still_here[person] = id;
+    ActorView view;
+    view.id = id;
+    view.kind = ActorKind::kPedestrian;
+    view.length = libsumo::Person::getLength(person);
+    view.width = libsumo::Person::getWidth(person);
+    const libsumo::TraCIPosition front = libsumo::Person::getPosition(person);
+    view.pose.heading = FromSumoAngle(libsumo::Person::getAngle(person));
+    view.pose.position = Vec2{front.x, front.y} - view.pose.Forward() * (0.5 * view.length);
+    view.velocity = view.pose.Forward() * libsumo::Person::getSpeed(person);
+    view.background = true;
+    actors_.push_back(view);
+  }
+  pedestrians_ = std::move(still_here);
+  std::sort(actors_.begin(), actors_.end(),
+            [](const ActorView& a, const ActorView& b) { return a.id < b.id; });
+}
+
+SignalState SumoTraffic::Signal(const std::string& signal_id, int link_index) const {
+  std::string state;
+  try {
+    state = libsumo::TrafficLight::getRedYellowGreenState(signal_id);
+  } catch (const libsumo::TraCIException&) {
+    return SignalState::kOff;
+  }
+  if (link_index < 0 || static_cast<std::size_t>(link_index) >= state.size()) return SignalState::kOff;
+  switch (state[static_cast<std::size_t>(link_index)]) {
+    case 'r':
+    case 's':  // stop sign semantics: the ego must stop, as at red
+    case 'u':  // red-yellow
+      return SignalState::kRed;
+    case 'y':
+    case 'Y':
+      return SignalState::kYellow;
+    case 'g':
+    case 'G':
+      return SignalState::kGreen;
+    default:  // 'o', 'O' (off) and anything unknown
+      return SignalState::kOff;
+  }
+}
+
+}  // namespace loopbench::sim

@@ -51,6 +51,11 @@ class World {
   /// Sets a scripted actor's pose and velocity for the next Step.
   void SetActorPose(ActorId id, const Pose2& pose, Vec2 velocity);
   void RemoveActor(ActorId id);
+  /// Adds a SUMO-driven vehicle (background = true) on the lane nearest `pose` (box centre),
+  /// starting at `speed` m/s on a seeded random route from there. Unlike the background
+  /// traffic it is not replaced when it arrives. Takes effect in the next Step.
+  /// @throws std::runtime_error when no lane is near `pose`.
+  ActorId AddTrafficVehicle(const Pose2& pose, double speed);
 
   /// One tick: applies `control` to the ego, mirrors ego and scripted actors into SUMO, steps
   /// SUMO by one tick, then collects the contacts that began.

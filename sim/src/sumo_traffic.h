@@ -1,0 +1,99 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "loopbench/common/ids.h"
+#include "loopbench/common/pose2.h"
+#include "loopbench/common/random.h"
+#include "loopbench/common/world_view.h"
+
+namespace loopbench::sim {
+
+/// What SumoTraffic needs to start.
+struct SumoTrafficParams {
+  std::filesystem::path net_file;
+  std::uint64_t seed{0};
+  int background_vehicles{0};
+  double background_radius{0.0};  ///< m; > 0 prefers origins within it of ego_start.
+  Pose2 ego_start;                ///< Box centre.
+  double ego_length{4.89};        ///< m.
+  double ego_width{2.12};         ///< m.
+};
+
+/// The libsumo bridge: SUMO in process, in lockstep with the World. The only file that knows
+/// libsumo; SUMO's string ids stay inside it (ActorIds outside). At most one instance per
+/// process (libsumo is process-global): a second one throws. Not thread-safe.
+class SumoTraffic {
+ public:
+  /// `allocate_id` hands out the episode's ActorIds in creation order.
+  /// @throws std::runtime_error when SUMO cannot start or another instance exists.
+  SumoTraffic(const SumoTrafficParams& params, std::function<ActorId()> allocate_id);
+  ~SumoTraffic();
+  SumoTraffic(const SumoTraffic&) = delete;
+  SumoTraffic& operator=(const SumoTraffic&) = delete;
+
+  /// Mirrors a scripted actor into SUMO (so traffic reacts to it) from the next Step on.
+  void AddMirrored(ActorId id, ActorKind kind, const Pose2& pose, double length, double width);
+  void RemoveMirrored(ActorId id);
+  /// Pose (box centre) and speed (m/s) pushed into SUMO on the next Step.
+  void SetMirroredPose(ActorId id, const Pose2& pose, double speed);
+  void SetEgo(const Pose2& pose, double speed);
+
+  /// Adds a SUMO-driven vehicle at the lane nearest `pose` (box centre), with a seeded random
+  /// route from there. It is not replaced when it arrives.
+  ActorId AddTrafficVehicle(const Pose2& pose, double speed);
+
+  /// Pushes the mirrored poses, steps SUMO one tick, reads the traffic back and tops the
+  /// background up. @throws std::runtime_error with SUMO's message when SUMO fails.
+  void Step();
+
+  /// SUMO-driven actors after the last Step (background = true), sorted by id.
+  const std::vector<ActorView>& actors() const { return actors_; }
+
+  /// The state of link `link_index` of traffic light `signal_id`; kOff when unknown.
+  SignalState Signal(const std::string& signal_id, int link_index) const;
+
+ private:
+  struct Mirrored {
+    std::string sumo_id;
+    Pose2 pose;
+    double length{0.0};
+    double speed{0.0};
+  };
+  struct Driven {
+    std::string sumo_id;
+    ActorKind kind{ActorKind::kVehicle};
+    bool replace_on_arrival{true};
+    double length{0.0};
+    double width{0.0};
+    bool seen{false};  ///< On the network at least once (sizes read).
+  };
+
+  void AddEgo(const SumoTrafficParams& params);
+  void SpawnBackground(bool initial);
+  std::vector<std::string> RandomRoute(const std::string& origin);
+  void PushMirrored(const Mirrored& mirrored);
+  void ReadActors();
+
+  std::function<ActorId()> allocate_id_;
+  RandomStream random_;
+  int background_target_{0};
+  std::vector<std::string> edges_;          // passenger edges, sorted
+  std::vector<std::string> origin_edges_;   // preferred origins, sorted
+  Mirrored ego_;
+  std::map<ActorId, Mirrored> mirrored_;     // scripted actors, by id
+  std::map<ActorId, Driven> driven_;         // SUMO-driven vehicles, by id
+  std::map<std::string, ActorId> pedestrians_;  // SUMO persons seen, by SUMO id
+  std::uint64_t next_sumo_index_{0};
+  std::vector<ActorView> actors_;
+};
+
+}  // namespace loopbench::sim

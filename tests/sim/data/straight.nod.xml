@@ -1,0 +1,6 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- A 400 m straight road from west to east. -->
+<nodes>
+    <node id="west" x="0.0" y="0.0" type="priority"/>
+    <node id="east" x="400.0" y="0.0" type="priority"/>
+</nodes>
