@@ -122,7 +122,7 @@ SumoTraffic::SumoTraffic(const SumoTrafficParams& params, std::function<ActorId(
     if (origin_edges_.empty()) origin_edges_ = edges_;
 
     AddEgo(params);
-    SpawnBackground(/*initial=*/true);
+    SpawnBackground();
   } catch (const std::exception& error) {
     libsumo::Simulation::close();
     g_sumo_in_use = false;
@@ -246,7 +246,7 @@ ActorId SumoTraffic::AddTrafficVehicle(const Pose2& pose, double speed) {
   }
 }
 
-void SumoTraffic::SpawnBackground(bool initial) {
+void SumoTraffic::SpawnBackground() {
   if (edges_.empty()) return;
   int alive = 0;
   for (const auto& [id, driven] : driven_) alive += driven.replace_on_arrival ? 1 : 0;
@@ -259,8 +259,9 @@ void SumoTraffic::SpawnBackground(bool initial) {
     // Spread along the origin edge (insertion waits if the spot is taken).
     const double lane_length = libsumo::Lane::getLength(LaneOf(origin, 0));
     const double depart_pos = random_.Uniform(std::min(5.0, lane_length), lane_length);
+    // "max": the fastest safe speed at that spot (a fixed speed may be refused near junctions).
     libsumo::Vehicle::add(sumo_id, route, kDefaultType, "now", "best", std::to_string(depart_pos),
-                          initial ? "max" : "desired");
+                          "max");
     driven_[allocate_id_()] = Driven{sumo_id, ActorKind::kVehicle, /*replace_on_arrival=*/true};
   }
 }
@@ -279,7 +280,7 @@ void SumoTraffic::Step() {
     for (const auto& [id, mirrored] : mirrored_) PushMirrored(mirrored);
     libsumo::Simulation::step();
     ReadActors();
-    SpawnBackground(/*initial=*/false);
+    SpawnBackground();
   } catch (const libsumo::TraCIException& error) {
     RethrowAsRuntimeError(error);
   } catch (const libsumo::FatalTraCIError& error) {
@@ -292,15 +293,19 @@ void SumoTraffic::ReadActors() {
   const std::set<std::string> arrived(arrived_list.begin(), arrived_list.end());
   const std::vector<std::string> on_net_list = libsumo::Vehicle::getIDList();
   const std::set<std::string> on_net(on_net_list.begin(), on_net_list.end());
+  const std::vector<std::string> pending_list = libsumo::Simulation::getPendingVehicles();
+  const std::set<std::string> pending(pending_list.begin(), pending_list.end());
 
   actors_.clear();
   for (auto it = driven_.begin(); it != driven_.end();) {
     Driven& driven = it->second;
-    if (arrived.count(driven.sumo_id) != 0) {
+    // Gone: arrived, or discarded by SUMO's insertion (neither running nor waiting to depart).
+    const bool running = on_net.count(driven.sumo_id) != 0;
+    if (arrived.count(driven.sumo_id) != 0 || (!running && pending.count(driven.sumo_id) == 0)) {
       it = driven_.erase(it);
       continue;
     }
-    if (on_net.count(driven.sumo_id) != 0) {
+    if (running) {
       if (!driven.seen) {
         driven.length = libsumo::Vehicle::getLength(driven.sumo_id);
         driven.width = libsumo::Vehicle::getWidth(driven.sumo_id);

@@ -78,7 +78,7 @@ class SumoTraffic {
   };
 
   void AddEgo(const SumoTrafficParams& params);
-  void SpawnBackground(bool initial);
+  void SpawnBackground();
   std::vector<std::string> RandomRoute(const std::string& origin);
   void PushMirrored(const Mirrored& mirrored);
   void ReadActors();

@@ -2,10 +2,10 @@
 set(SIM_TEST_NET_DIR ${CMAKE_CURRENT_BINARY_DIR}/nets)
 set(SIM_TEST_NETS)
 function(sim_test_net name)
-  cmake_parse_arguments(ARG "" "SOURCE" "OPTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NODES;EDGES" "OPTIONS" ${ARGN})
   set(output ${SIM_TEST_NET_DIR}/${name}.net.xml)
-  set(nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/${ARG_SOURCE}.nod.xml)
-  set(edges ${CMAKE_CURRENT_SOURCE_DIR}/data/${ARG_SOURCE}.edg.xml)
+  set(nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/${ARG_NODES}.nod.xml)
+  set(edges ${CMAKE_CURRENT_SOURCE_DIR}/data/${ARG_EDGES}.edg.xml)
   add_custom_command(
     OUTPUT ${output}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SIM_TEST_NET_DIR}
@@ -19,9 +19,10 @@ function(sim_test_net name)
   set(SIM_TEST_NETS ${SIM_TEST_NETS} ${output} PARENT_SCOPE)
 endfunction()
 
-sim_test_net(straight SOURCE straight)
-sim_test_net(junction SOURCE junction)
-sim_test_net(tls SOURCE junction OPTIONS --tls.set centre)
+sim_test_net(straight NODES straight EDGES straight)
+sim_test_net(single_lane NODES straight EDGES single_lane)
+sim_test_net(junction NODES junction EDGES junction)
+sim_test_net(tls NODES junction EDGES junction OPTIONS --tls.set centre)
 add_custom_target(sim_test_nets DEPENDS ${SIM_TEST_NETS})
 
 # Unit tests: ego model and Box2D contacts (no SUMO).

@@ -16,6 +16,9 @@ namespace {
 // lanes run along y = -4.8 (lane 0) and y = -1.6 (lane 1), x from 0 to 400.
 const std::string kNetDir = SIM_TEST_NET_DIR;
 constexpr double kEastboundLane0 = -4.8;
+constexpr double kEastboundLane1 = -1.6;
+// The single-lane variant's eastbound lane.
+constexpr double kSingleLane = -1.6;
 
 WorldParams StraightRoad(double ego_x) {
   WorldParams params;
@@ -50,9 +53,29 @@ class Hasher {
   std::uint64_t hash_{0xCBF29CE484222325ULL};
 };
 
-TEST(WorldTest, FollowerStopsBehindAStoppedEgo) {
+TEST(WorldTest, FollowerOvertakesAStoppedEgoWhenTheNextLaneIsFree) {
   World world(StraightRoad(300.0));
   const ActorId follower = world.AddTrafficVehicle(Pose2{{150.0, kEastboundLane0}, 0.0}, 13.0);
+  bool passed = false;
+  for (int tick = 0; tick < 400 && !passed; ++tick) {
+    world.Step(VehicleControl{.brake = 1.0});
+    ASSERT_TRUE(world.new_contacts().empty()) << "tick " << world.tick();
+    for (const ActorView& actor : world.actors()) {
+      if (actor.id == follower && actor.pose.position.x > 310.0) {
+        passed = true;
+        EXPECT_NEAR(actor.pose.position.y, kEastboundLane1, 0.01);
+      }
+    }
+  }
+  EXPECT_TRUE(passed);
+}
+
+TEST(WorldTest, FollowerStopsBehindAStoppedEgo) {
+  WorldParams params = StraightRoad(300.0);
+  params.net_file = kNetDir + "/single_lane.net.xml";
+  params.ego_start.position.y = kSingleLane;
+  World world(params);
+  const ActorId follower = world.AddTrafficVehicle(Pose2{{150.0, kSingleLane}, 0.0}, 13.0);
   const VehicleControl hold{.brake = 1.0};
   bool seen = false;
   for (int tick = 0; tick < 600; ++tick) {
@@ -65,7 +88,7 @@ TEST(WorldTest, FollowerStopsBehindAStoppedEgo) {
   const ActorView& car = world.actors().front();
   EXPECT_EQ(car.id, follower);
   EXPECT_TRUE(car.background);
-  EXPECT_NEAR(car.pose.position.y, kEastboundLane0, 0.01);
+  EXPECT_NEAR(car.pose.position.y, kSingleLane, 0.01);
   EXPECT_NEAR(car.pose.heading, 0.0, 1e-6);
   EXPECT_LT(Norm(car.velocity), 0.1);
   const double ego_rear = world.ego().pose.position.x - 0.5 * world.ego().length;
