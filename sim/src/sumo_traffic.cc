@@ -148,15 +148,31 @@ void SumoTraffic::AddEgo(const SumoTrafficParams& params) {
   ego_.sumo_id = kEgoId;
   ego_.length = params.ego_length;
   ego_.pose = params.ego_start;
-  const Vec2 front = FrontOf(params.ego_start, params.ego_length);
-  const libsumo::TraCIRoadPosition road =
-      libsumo::Simulation::convertRoad(front.x, front.y, false, "passenger");
-  const std::string route = "lb_route_ego";
-  libsumo::Route::add(route, {road.edgeID});
-  libsumo::Vehicle::add(kEgoId, route, type, "now", std::to_string(road.laneIndex),
-                        std::to_string(std::max(0.0, road.pos)), "0");
-  libsumo::Vehicle::setSpeedMode(kEgoId, 0);
-  libsumo::Vehicle::setLaneChangeMode(kEgoId, 0);
+  ego_.type = type;
+  InsertMirrored(&ego_);
+}
+
+void SumoTraffic::InsertMirrored(Mirrored* mirrored) {
+  // A one-edge route where it stands; moveToXY(keepRoute=2) moves it anywhere afterwards.
+  const Vec2 front = FrontOf(mirrored->pose, mirrored->length);
+  std::string edge = edges_.empty() ? std::string() : edges_.front();
+  std::string lane = "best";
+  std::string pos = "base";
+  try {
+    const libsumo::TraCIRoadPosition road =
+        libsumo::Simulation::convertRoad(front.x, front.y, false, "passenger");
+    edge = road.edgeID;
+    lane = std::to_string(road.laneIndex);
+    pos = std::to_string(std::max(0.0, road.pos));
+  } catch (const libsumo::TraCIException&) {
+    // Off the road: any route will do.
+  }
+  const std::string route = "lb_route_" + mirrored->sumo_id + "_" + std::to_string(next_sumo_index_++);
+  libsumo::Route::add(route, {edge});
+  libsumo::Vehicle::add(mirrored->sumo_id, route, mirrored->type, "now", lane, pos, "0");
+  // SUMO must not drive it: no speed checks, no lane changes of its own.
+  libsumo::Vehicle::setSpeedMode(mirrored->sumo_id, 0);
+  libsumo::Vehicle::setLaneChangeMode(mirrored->sumo_id, 0);
 }
 
 void SumoTraffic::AddMirrored(ActorId id, ActorKind kind, const Pose2& pose, double length,
@@ -172,18 +188,8 @@ void SumoTraffic::AddMirrored(ActorId id, ActorKind kind, const Pose2& pose, dou
     libsumo::VehicleType::setWidth(type, width);
     // Pedestrians and props mirrored as vehicles: traffic should still stop for them.
     if (kind != ActorKind::kVehicle) libsumo::VehicleType::setMinGap(type, 1.0);
-    const Vec2 front = FrontOf(pose, length);
-    std::string edge = edges_.empty() ? std::string() : edges_.front();
-    try {
-      edge = libsumo::Simulation::convertRoad(front.x, front.y, false, "passenger").edgeID;
-    } catch (const libsumo::TraCIException&) {
-      // Off the road: any route will do, moveToXY(keepRoute=2) places it anyway.
-    }
-    const std::string route = "lb_route_" + mirrored.sumo_id;
-    libsumo::Route::add(route, {edge});
-    libsumo::Vehicle::add(mirrored.sumo_id, route, type, "now", "best", "base", "0");
-    libsumo::Vehicle::setSpeedMode(mirrored.sumo_id, 0);
-    libsumo::Vehicle::setLaneChangeMode(mirrored.sumo_id, 0);
+    mirrored.type = type;
+    InsertMirrored(&mirrored);
     mirrored_[id] = mirrored;
   } catch (const libsumo::TraCIException& error) {
     RethrowAsRuntimeError(error);
@@ -295,6 +301,12 @@ void SumoTraffic::ReadActors() {
   const std::set<std::string> on_net(on_net_list.begin(), on_net_list.end());
   const std::vector<std::string> pending_list = libsumo::Simulation::getPendingVehicles();
   const std::set<std::string> pending(pending_list.begin(), pending_list.end());
+
+  // A mirrored vehicle SUMO let arrive (e.g. at a dead end) is put back for the next push.
+  if (arrived.count(ego_.sumo_id) != 0) InsertMirrored(&ego_);
+  for (auto& [id, mirrored] : mirrored_) {
+    if (arrived.count(mirrored.sumo_id) != 0) InsertMirrored(&mirrored);
+  }
 
   actors_.clear();
   for (auto it = driven_.begin(); it != driven_.end();) {

@@ -64,6 +64,7 @@ class SumoTraffic {
  private:
   struct Mirrored {
     std::string sumo_id;
+    std::string type;
     Pose2 pose;
     double length{0.0};
     double speed{0.0};
@@ -78,6 +79,7 @@ class SumoTraffic {
   };
 
   void AddEgo(const SumoTrafficParams& params);
+  void InsertMirrored(Mirrored* mirrored);
   void SpawnBackground();
   std::vector<std::string> RandomRoute(const std::string& origin);
   void PushMirrored(const Mirrored& mirrored);

@@ -3,6 +3,7 @@
 #include "loopbench/sim/world.h"
 
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -167,6 +168,21 @@ TEST(WorldTest, SignalsFollowSumosProgram) {
   // After 42 s the east-west phase turns yellow.
   for (int i = 0; i < 43 * 20; ++i) world.Step(VehicleControl{});
   EXPECT_EQ(world.Signal("centre", 3), SignalState::kYellow);
+}
+
+TEST(WorldTest, BackgroundRadiusChoosesNearbyOrigins) {
+  WorldParams params;
+  params.net_file = kNetDir + "/junction.net.xml";
+  params.ego_start = Pose2{{-150.0, -4.8}, 0.0};
+  params.background_vehicles = 6;
+  params.background_radius = 30.0;  // only the western arm's edges come that close
+  World world(params);
+  world.Step(VehicleControl{});
+  ASSERT_EQ(world.actors().size(), 6u);
+  for (const ActorView& actor : world.actors()) {
+    EXPECT_LT(actor.pose.position.x, -5.0);
+    EXPECT_LT(std::abs(actor.pose.position.y), 7.0);
+  }
 }
 
 // Runs the junction with background traffic; one hash per tick over ego and actors.
