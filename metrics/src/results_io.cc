@@ -87,7 +87,10 @@ Json RecordJson(const RouteRecord& record, bool with_index) {
   json["status"] = record.status;
   json["num_infractions"] = NumInfractions(record);
   json["infractions"] = InfractionsJson(record);
-  json["scores"] = Json{{"score_route", record.score_route},
+  // A completed route's RC is Python's int 100 in Bench2Drive's files.
+  const Json score_route =
+      record.score_route == 100.0 ? Json(100) : Json(record.score_route);
+  json["scores"] = Json{{"score_route", score_route},
                         {"score_penalty", record.score_penalty},
                         {"score_composed", record.score_composed}};
   json["meta"] = Json{{"route_length", record.route_length},
