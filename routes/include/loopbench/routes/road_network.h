@@ -27,6 +27,8 @@ struct Lane {
   double width{3.2};         ///< m.
   double speed_limit{13.89}; ///< m/s.
   double length{0.0};        ///< m, along the shape.
+  bool crossing{false};      ///< A pedestrian crossing (SUMO function="crossing"); type kOther.
+  bool walking_area{false};  ///< A walking area polygon (function="walkingarea"); type kOther.
 };
 
 /// A directed lane-to-lane connection (through a junction, via an internal lane when present).
@@ -52,7 +54,14 @@ struct LanePosition {
 /// A SUMO road network: lanes, connections and signals. Immutable after Load.
 class RoadNetwork {
  public:
-  /// Reads a SUMO .net.xml.
+  /// Newest <net version> accepted (major, minor): what the installed SUMO 1.15 can read.
+  static constexpr int kMaxNetVersionMajor = 1;
+  static constexpr int kMaxNetVersionMinor = 16;
+
+  /// Reads a SUMO .net.xml. Lane types come from allow/disallow (exactly "pedestrian":
+  /// sidewalk, exactly "bicycle": bike, disallow="all" or no passenger cars: other, else
+  /// driving), refined by the edge's per-lane type list ("sidewalk|shoulder|driving", as CARLA's
+  /// nets have) into shoulder and parking. Net versions newer than kMaxNetVersion are refused.
   /// @throws InputError naming the file, the element and the reason when the file is missing,
   /// malformed, or from a SUMO newer than the installed one.
   static RoadNetwork Load(const std::filesystem::path& net_file);
@@ -75,7 +84,13 @@ class RoadNetwork {
   std::optional<LanePosition> NearestLane(const Pose2& pose,
                                           LaneType type = LaneType::kDriving) const;
 
-  /// The stop line of every signalised connection's incoming lane, one per (signal, link index).
+  /// Every lane of the given type whose centre line passes within `radius` of `pose`, each with
+  /// its closest position, sorted by distance (then lane index).
+  std::vector<LanePosition> LanesWithin(const Pose2& pose, double radius,
+                                        LaneType type = LaneType::kDriving) const;
+
+  /// The stop line of every signalised connection's incoming lane, one per (signal, link index),
+  /// sorted by (signal, link index). Pedestrian links (from walking areas) have none.
   std::vector<StopLine> StopLines() const;
 
   /// The net's <location netOffset>: net = original + offset.

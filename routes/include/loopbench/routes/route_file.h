@@ -19,9 +19,18 @@ struct RouteSpec {
   bool carla_frame{false};          ///< True when keypoints are CARLA coordinates (y flipped).
 };
 
-/// Reads Bench2Drive's leaderboard-2.0 XML (<route><waypoints><position/>) or the
-/// leaderboard-1.0 XML of DOS (<route><waypoint/>).
-/// @throws InputError with the file, the element and the reason.
+/// Reads a route file in any of three formats, told apart by their elements (never by line
+/// layout):
+/// - Bench2Drive / CARLA leaderboard 2.0: `<routes><route id town><waypoints><position x y z/>
+///   ...</waypoints><scenarios><scenario name type>...` (CARLA frame).
+/// - DOS / leaderboard 1.0: `<routes><route id town><waypoint x y z pitch roll yaw/>...`
+///   (CARLA frame).
+/// - loopbench's own: `<routes frame="net"><route id town><keypoint x y/>...</route></routes>`,
+///   keypoints in the net frame (carla_frame = false). `frame="carla"` marks CARLA coordinates.
+///   An optional `<scenario type>` child names the scenario.
+/// Every route needs an id, a town and at least two keypoints.
+/// @throws InputError with the file, the element (route id or index, keypoint index, line) and
+/// the reason.
 std::vector<RouteSpec> LoadRouteFile(const std::filesystem::path& route_file);
 
 /// CARLA to net coordinates: x_net = x + offset.x, y_net = -y + offset.y.
