@@ -91,6 +91,8 @@ struct Segment {
   Vec2 b;
   int lane{-1};
   double s0{0.0};  // arc length of `a` along the lane
+  Vec2 d;                 // b - a
+  double inverse_length_squared{0.0};
 };
 
 // A uniform grid over the lane segments of one lane type, in compressed-row form.
@@ -149,20 +151,30 @@ struct SegmentGrid {
 };
 
 struct Candidate {
-  double distance{std::numeric_limits<double>::infinity()};
+  double distance_squared{std::numeric_limits<double>::infinity()};
   int segment{-1};
-  SegmentProjection projection;
+  double t{0.0};
 };
 
+// Squared distances compare with a tolerance so that ties go to the lower lane index.
+constexpr double kTieTolerance = 1e-12;
+
 // Strictly better: closer, or as close and of a lower lane index (deterministic ties).
-bool Better(const Candidate& a, const Candidate& b, const std::vector<Segment>& segments) {
-  if (b.segment < 0) return a.segment >= 0;
-  if (a.distance < b.distance - 1e-9) return true;
-  if (a.distance > b.distance + 1e-9) return false;
+inline bool Better(const Candidate& a, const Candidate& b, const std::vector<Segment>& segments) {
+  if (a.distance_squared < b.distance_squared - kTieTolerance) return true;
+  if (b.segment < 0 || a.distance_squared > b.distance_squared + kTieTolerance) return false;
   const Segment& sa = segments[static_cast<size_t>(a.segment)];
   const Segment& sb = segments[static_cast<size_t>(b.segment)];
   if (sa.lane != sb.lane) return sa.lane < sb.lane;
   return a.segment < b.segment;
+}
+
+inline Candidate Consider(const std::vector<Segment>& segments, int index, Vec2 point) {
+  const Segment& segment = segments[static_cast<size_t>(index)];
+  const Vec2 ap = point - segment.a;
+  const double t = std::clamp(Dot(ap, segment.d) * segment.inverse_length_squared, 0.0, 1.0);
+  const Vec2 offset = ap - segment.d * t;
+  return {Dot(offset, offset), index, t};
 }
 
 }  // namespace
@@ -179,55 +191,48 @@ struct RoadNetwork::Impl {
   LanePosition MakePosition(const Pose2& pose, const SegmentGrid& grid,
                             const Candidate& best) const {
     const Segment& segment = grid.segments[static_cast<size_t>(best.segment)];
-    const Vec2 direction = segment.b - segment.a;
-    const double segment_length = Norm(direction);
-    const double heading = std::atan2(direction.y, direction.x);
+    const double segment_length = Norm(segment.d);
+    const double heading = std::atan2(segment.d.y, segment.d.x);
     LanePosition position;
     position.lane = segment.lane;
-    position.s = segment.s0 + best.projection.t * segment_length;
-    position.lateral = Cross(direction * (1.0 / segment_length), pose.position - segment.a);
-    position.distance = best.distance;
+    position.s = segment.s0 + best.t * segment_length;
+    position.lateral = Cross(segment.d * (1.0 / segment_length), pose.position - segment.a);
+    position.distance = std::sqrt(best.distance_squared);
     position.heading_difference = WrapAngle(pose.heading - heading);
-    position.projection = {best.projection.point, heading};
+    position.projection = {segment.a + segment.d * best.t, heading};
     return position;
   }
 
-  Candidate Consider(const SegmentGrid& grid, int index, Vec2 point) const {
-    const Segment& segment = grid.segments[static_cast<size_t>(index)];
-    Candidate candidate;
-    candidate.segment = index;
-    candidate.projection = ProjectOntoSegment(point, segment.a, segment.b);
-    candidate.distance = Distance(point, candidate.projection.point);
-    return candidate;
-  }
-
-  Candidate Nearest(const SegmentGrid& grid, Vec2 point) const {
+  static Candidate Nearest(const SegmentGrid& grid, Vec2 point) {
     Candidate best;
-    if (grid.segments.empty()) return best;
+    const std::vector<Segment>& segments = grid.segments;
+    if (segments.empty()) return best;
     const double outside_x =
         std::max({0.0, grid.origin.x - point.x, point.x - (grid.origin.x + grid.nx * kCellSize)});
     const double outside_y =
         std::max({0.0, grid.origin.y - point.y, point.y - (grid.origin.y + grid.ny * kCellSize)});
-    if (std::hypot(outside_x, outside_y) > kFarOutside) {
-      for (int i = 0; i < static_cast<int>(grid.segments.size()); ++i) {
-        const Candidate candidate = Consider(grid, i, point);
-        if (Better(candidate, best, grid.segments)) best = candidate;
+    if (outside_x > kFarOutside || outside_y > kFarOutside) {
+      for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
+        const Candidate candidate = Consider(segments, i, point);
+        if (Better(candidate, best, segments)) best = candidate;
       }
       return best;
     }
     const int cx = grid.CellX(point.x);
     const int cy = grid.CellY(point.y);
     const int max_ring = std::max({cx + 1, cy + 1, grid.nx - cx, grid.ny - cy});
+    const auto visit = [&](int x, int y) {
+      if (x < 0 || y < 0 || x >= grid.nx || y >= grid.ny) return;
+      const size_t cell =
+          static_cast<size_t>(y) * static_cast<size_t>(grid.nx) + static_cast<size_t>(x);
+      const int* item = grid.cell_items.data() + grid.cell_start[cell];
+      const int* end = grid.cell_items.data() + grid.cell_start[cell + 1];
+      for (; item != end; ++item) {
+        const Candidate candidate = Consider(segments, *item, point);
+        if (Better(candidate, best, segments)) best = candidate;
+      }
+    };
     for (int ring = 0; ring <= max_ring; ++ring) {
-      const auto visit = [&](int x, int y) {
-        if (x < 0 || y < 0 || x >= grid.nx || y >= grid.ny) return;
-        const size_t cell = static_cast<size_t>(y) * static_cast<size_t>(grid.nx) +
-                            static_cast<size_t>(x);
-        for (int k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
-          const Candidate candidate = Consider(grid, grid.cell_items[static_cast<size_t>(k)], point);
-          if (Better(candidate, best, grid.segments)) best = candidate;
-        }
-      };
       if (ring == 0) {
         visit(cx, cy);
       } else {
@@ -240,8 +245,16 @@ struct RoadNetwork::Impl {
           visit(cx + ring, y);
         }
       }
-      // Every cell outside rings 0..ring is at least ring cells away; ties need one more ring.
-      if (best.segment >= 0 && best.distance + 1e-6 < ring * kCellSize) break;
+      // Whatever lies outside the square of rings 0..ring is at least `bound` away.
+      if (best.segment >= 0) {
+        const double bound = std::min(
+            {point.x - (grid.origin.x + (cx - ring) * kCellSize),
+             grid.origin.x + (cx + ring + 1) * kCellSize - point.x,
+             point.y - (grid.origin.y + (cy - ring) * kCellSize),
+             grid.origin.y + (cy + ring + 1) * kCellSize - point.y});
+        // Strict, with margin, so that an equally close lane of a lower index is still found.
+        if (bound > 0.0 && best.distance_squared + 1e-9 < bound * bound) break;
+      }
     }
     return best;
   }
@@ -386,7 +399,10 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
     for (size_t k = 1; k < lane.shape.size(); ++k) {
       const double length = Distance(lane.shape[k - 1], lane.shape[k]);
       // Zero-length segments have no heading; the neighbours cover the point.
-      if (length > 1e-9) grid.segments.push_back({lane.shape[k - 1], lane.shape[k], i, s});
+      if (length > 1e-9) {
+        const Vec2 d = lane.shape[k] - lane.shape[k - 1];
+        grid.segments.push_back({lane.shape[k - 1], lane.shape[k], i, s, d, 1.0 / Dot(d, d)});
+      }
       s += length;
     }
   }
@@ -428,8 +444,8 @@ std::vector<LanePosition> RoadNetwork::LanesWithin(const Pose2& pose, double rad
   // Best candidate per lane among the segments of the cells the radius touches.
   std::unordered_map<int, Candidate> best_per_lane;
   const auto consider = [&](int index) {
-    const Candidate candidate = impl_->Consider(grid, index, pose.position);
-    if (candidate.distance > radius) return;
+    const Candidate candidate = Consider(grid.segments, index, pose.position);
+    if (candidate.distance_squared > radius * radius) return;
     Candidate& best = best_per_lane[grid.segments[static_cast<size_t>(index)].lane];
     if (Better(candidate, best, grid.segments)) best = candidate;
   };
@@ -450,7 +466,7 @@ std::vector<LanePosition> RoadNetwork::LanesWithin(const Pose2& pose, double rad
     result.push_back(impl_->MakePosition(pose, grid, candidate));
   }
   std::sort(result.begin(), result.end(), [](const LanePosition& a, const LanePosition& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
+    if (a.distance != b.distance) return a.distance < b.distance;  // NOLINT: exact order
     return a.lane < b.lane;
   });
   return result;

@@ -235,16 +235,27 @@ TEST(RoadNetworkCarla, NearestLaneIsFastOnTown04) {
                        0.0});
   }
   double checksum = 0.0;
-  const auto start = std::chrono::steady_clock::now();
-  for (const Pose2& pose : queries) checksum += net.NearestLane(pose)->distance;
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double mean_us = seconds / static_cast<double>(queries.size()) * 1e6;
-  RecordProperty("nearest_lane_mean_us", std::to_string(mean_us));
-  std::printf("NearestLane on Town04: %.3f us per query (mean of %zu)\n", mean_us, queries.size());
+  std::vector<double> times_us;
+  times_us.reserve(queries.size());
+  for (const Pose2& pose : queries) {
+    const auto start = std::chrono::steady_clock::now();
+    checksum += net.NearestLane(pose)->distance;
+    times_us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::nth_element(times_us.begin(), times_us.begin() + std::ssize(times_us) / 2, times_us.end());
+  const double median_us = times_us[times_us.size() / 2];
+  RecordProperty("nearest_lane_median_us", std::to_string(median_us));
+  std::printf("NearestLane on Town04: median %.3f us per query (%zu queries)\n", median_us,
+              queries.size());
   EXPECT_GT(checksum, 0.0);
+  // The grid gives the true nearest lane, not merely a fast one.
+  for (size_t i = 0; i < 300; ++i) {
+    ASSERT_NEAR(net.NearestLane(queries[i])->distance,
+                BruteForceDistance(net, queries[i].position, LaneType::kDriving), 1e-9);
+  }
   // Generous bound (debug builds, sanitizers); the benchmark holds the real 2 us target.
-  EXPECT_LT(mean_us, 50.0);
+  EXPECT_LT(median_us, 50.0);
 }
 
 TEST(RoadNetworkCarla, ReadsCarlaLaneTypes) {
