@@ -10,6 +10,12 @@
 
 #include <gtest/gtest.h>
 
+// Under LeakSanitizer: SUMO's XML parser (xerces, with ICU) keeps allocations past
+// Simulation::close(). They are SUMO's, not ours.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libxerces-c\nleak:libicuuc\n";
+}
+
 namespace loopbench::sim {
 namespace {
 
