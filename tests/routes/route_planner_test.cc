@@ -141,6 +141,33 @@ TEST(RoutePlanner, UnconnectedKeypointsNameBothIndices) {
   EXPECT_THROW(PlanRoute(net, {{90, 0}, {10, 0}}, "r"), InputError);
 }
 
+// Plans every route of `route_file` on `town` and checks each keypoint lies on the route.
+void ExpectRoutesPlan(const std::string& net_name, const std::string& route_name,
+                      const std::string& town) {
+  const std::filesystem::path net_file = SharedData("carla-sumo-nets/" + net_name);
+  const std::filesystem::path route_file = SharedData(route_name);
+  LOOPBENCH_REQUIRE_DATA(net_file);
+  LOOPBENCH_REQUIRE_DATA(route_file);
+  const RoadNetwork net = RoadNetwork::Load(net_file);
+  int planned = 0;
+  for (const RouteSpec& spec : LoadRouteFile(route_file)) {
+    if (spec.town != town) continue;
+    std::vector<Vec2> keypoints;
+    for (const Vec2 p : spec.keypoints) keypoints.push_back(CarlaToNet(p, net.net_offset()));
+    const DenseRoute route = PlanRoute(net, keypoints, route_file.string());
+    for (size_t i = 0; i < keypoints.size(); ++i) {
+      EXPECT_LT(DistanceToRoute(route, keypoints[i]), 2.0) << "route " << spec.id << " keypoint " << i;
+    }
+    ++planned;
+  }
+  EXPECT_GT(planned, 0);
+}
+
+TEST(RoutePlanner, DosAndBench2DriveRoutesOnCarlaTown05) {
+  ExpectRoutesPlan("Town05.net.xml", "dos/DOS_01_town05.xml", "Town05");
+  ExpectRoutesPlan("Town05.net.xml", "bench2drive/bench2drive220.xml", "Town05");
+}
+
 TEST(RoutePlanner, Bench2DriveRoutesOnCarlaTown01) {
   const std::filesystem::path net_file = SharedData("carla-sumo-nets/Town01.net.xml");
   const std::filesystem::path route_file = SharedData("bench2drive/bench2drive220.xml");
@@ -166,6 +193,41 @@ TEST(RoutePlanner, Bench2DriveRoutesOnCarlaTown01) {
     ++planned;
   }
   EXPECT_EQ(planned, 4);
+}
+
+}  // namespace
+}  // namespace loopbench::routes
+
+namespace loopbench::routes {
+namespace {
+
+// The five default routes routes/towns/README.md suggests; each must plan, be 150 to 400 m long
+// and meet its junctions with the road options a planner is told.
+struct DefaultRoute {
+  const char* name;
+  Vec2 start;
+  Vec2 end;
+  std::vector<RoadOption> options;
+};
+
+TEST(RoutePlanner, DefaultRoutesOfTown01Grid) {
+  const RoadNetwork net = RoadNetwork::Load(testing::Town01GridNet());
+  using enum RoadOption;
+  const std::vector<DefaultRoute> routes = {
+      {"signalised right", {205.25, 40.0}, {360.0, 194.75}, {kLaneFollow, kRight, kLaneFollow}},
+      {"signalised left", {201.75, 40.0}, {40.0, 201.75}, {kLaneFollow, kLeft, kLaneFollow}},
+      {"signalised straight", {205.25, 40.0}, {205.25, 360.0},
+       {kLaneFollow, kStraight, kLaneFollow}},
+      {"priority left", {60.0, -1.75}, {201.75, 150.0}, {kLaneFollow, kLeft, kLaneFollow}},
+      {"priority right", {194.75, 150.0}, {60.0, 5.25}, {kLaneFollow, kRight, kLaneFollow}},
+  };
+  for (const DefaultRoute& spec : routes) {
+    const DenseRoute route = PlanRoute(net, {spec.start, spec.end}, spec.name);
+    std::printf("%s: %.1f m\n", spec.name, route.Length());
+    EXPECT_GE(route.Length(), 150.0) << spec.name;
+    EXPECT_LE(route.Length(), 400.0) << spec.name;
+    EXPECT_EQ(DistinctOptions(route), spec.options) << spec.name;
+  }
 }
 
 }  // namespace
