@@ -126,7 +126,7 @@ class RedLightCriterion {
  private:
   std::vector<StopLine> stop_lines_;
   double coefficient_;
-  std::optional<std::size_t> last_red_line_;
+  std::string last_red_line_;  ///< (signal|lane) of the last line counted, empty at first.
   std::vector<CriterionEvent> events_;
 };
 

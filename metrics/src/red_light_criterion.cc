@@ -19,16 +19,19 @@ void RedLightCriterion::Update(const TickRecord& tick) {
   const Vec2 ego_direction = pose.Forward();
 
   for (std::size_t i = 0; i < stop_lines_.size(); ++i) {
-    if (last_red_line_ && *last_red_line_ == i) continue;
-    if (tick.signals[i] != SignalState::kRed) continue;
     const StopLine& line = stop_lines_[i];
+    // One physical line per (signal, lane): several links of one lane share it, and Bench2Drive
+    // counts a light once per crossing, as its `_last_red_light_id` check does.
+    const std::string key = line.signal_id + "|" + line.lane_id;
+    if (last_red_line_ == key) continue;
+    if (tick.signals[i] != SignalState::kRed) continue;
     if (Dot(ego_direction, UnitVector(line.lane_heading)) <= 0.0) continue;
     if (!SegmentsIntersect(tail_close, tail_far, line.left, line.right)) continue;
     const Vec2 centre = (line.left + line.right) * 0.5;
     events_.push_back(
         {"red_light", "Agent ran a red light " + line.signal_id + " at " + LocationText(centre),
          coefficient_});
-    last_red_line_ = i;
+    last_red_line_ = key;
   }
 }
 

@@ -26,7 +26,7 @@ std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite) {
     PreparedEpisode episode{spec, network, {}};
     episode.header.route_id = spec.route_id;
     episode.header.route = routes::PlanRoute(*network, spec.keypoints, spec.source);
-    episode.header.stop_lines = network->StopLines();
+    episode.header.stop_lines = routes::StopLinesOnRoute(*network, episode.header.route);
     prepared.push_back(std::move(episode));
   }
   return prepared;

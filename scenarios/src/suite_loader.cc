@@ -168,7 +168,7 @@ Suite LoadSuite(const std::filesystem::path& file) {
     const std::filesystem::path candidate = file.parent_path() / town_name;
     town = routes::ResolveTown(std::filesystem::is_regular_file(candidate) ? candidate.string() : town_name);
   } catch (const InputError& error) {
-    reader.Fail(town_node, error.reason());
+    reader.Fail(town_node, "town '" + town_name + "': " + error.reason());
   }
   const int background_vehicles =
       root["background_vehicles"] ? static_cast<int>(reader.Number(root["background_vehicles"], "background_vehicles")) : 0;
