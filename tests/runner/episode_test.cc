@@ -71,6 +71,40 @@ TEST(Episode, ScriptedVehicleDrivenIntoTheEgoIsOneVehicleCollision) {
   EXPECT_NEAR(outcome.record.score_composed, outcome.record.score_route * 0.6, 1e-6);
 }
 
+TEST(Episode, ExpertFollowsASlowCarWithoutTouchingIt) {
+  const auto episodes = PrepareOneRoute(
+      "follow",
+      "  - id: follow\n    keypoints: [[20, 197], [380, 197]]\n    actors:\n"
+      "      - {kind: vehicle, pose: [0, 0, 0], speed: 4}\n",
+      0);
+  PreparedEpisode episode = episodes[0];
+  // A car 30 m ahead in the ego's lane, driving the same way at 4 m/s from the start.
+  const auto& points = episode.header.route.points;
+  episode.spec.actors[0].pose = points[30].pose;
+  auto expert = agents::MakePlanner("expert");
+  const EpisodeOutcome outcome = RunEpisode(episode, *expert);
+  EXPECT_TRUE(outcome.record.infractions.at("collisions_vehicle").empty());
+  // It caught up and followed: at some point it drove at the leader's speed, well below its
+  // free speed, with the gap kept.
+  bool followed = false;
+  for (const TickRecord& tick : outcome.trace.ticks) {
+    if (tick.tick > 300 && std::abs(tick.ego.speed() - 4.0) < 0.5) followed = true;
+  }
+  EXPECT_TRUE(followed);
+}
+
+TEST(Episode, ExpertDrivesTheDefaultSuiteWithoutInfractions) {
+  const auto episodes = PrepareSuite(scenarios::LoadSuite(scenarios::ResolveSuite(scenarios::kDefaultSuite)));
+  ASSERT_EQ(episodes.size(), 5u);
+  auto expert = agents::MakePlanner("expert");
+  for (const auto& episode : episodes) {
+    const EpisodeOutcome outcome = RunEpisode(episode, *expert);
+    EXPECT_EQ(outcome.record.status, "Completed") << episode.spec.route_id;
+    EXPECT_EQ(outcome.record.score_composed, 100.0) << episode.spec.route_id;
+    EXPECT_TRUE(outcome.record.infractions.at("red_light").empty()) << episode.spec.route_id;
+  }
+}
+
 /// A planner that fails on its tenth step, as a buggy network might.
 class ThrowingPlanner final : public agents::Planner {
  public:
