@@ -20,7 +20,7 @@ function(loopbench_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module common routes sim metrics agents scenarios runner apps)
+foreach(module common routes sim metrics agents scenarios render runner apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

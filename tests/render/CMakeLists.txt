@@ -1,0 +1,5 @@
+loopbench_add_test(render_test SOURCES bev_test.cc DEPS loopbench::render loopbench::routes LABEL unit)
+# The test reads PNGs back with OpenCV and loads the built-in town netconvert builds.
+target_include_directories(render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(render_test PRIVATE ${OpenCV_LIBS})
+add_dependencies(render_test loopbench_towns)
