@@ -34,3 +34,7 @@ if(LOOPBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(LOOPBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -220,7 +219,7 @@ TEST(RoadNetworkTown01Grid, StopLinesOfTheSignalisedJunction) {
   EXPECT_NEAR(it->left.y, 189.0, 1e-9);
 }
 
-TEST(RoadNetworkCarla, NearestLaneIsFastOnTown04) {
+TEST(RoadNetworkCarla, NearestLaneIsExactOnTown04) {
   const std::filesystem::path file = SharedData("carla-sumo-nets/Town04.net.xml");
   LOOPBENCH_REQUIRE_DATA(file);
   const RoadNetwork net = RoadNetwork::Load(file);
@@ -235,27 +234,16 @@ TEST(RoadNetworkCarla, NearestLaneIsFastOnTown04) {
                        0.0});
   }
   double checksum = 0.0;
-  std::vector<double> times_us;
-  times_us.reserve(queries.size());
   for (const Pose2& pose : queries) {
-    const auto start = std::chrono::steady_clock::now();
     checksum += net.NearestLane(pose)->distance;
-    times_us.push_back(
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
   }
-  std::nth_element(times_us.begin(), times_us.begin() + std::ssize(times_us) / 2, times_us.end());
-  const double median_us = times_us[times_us.size() / 2];
-  RecordProperty("nearest_lane_median_us", std::to_string(median_us));
-  std::printf("NearestLane on Town04: median %.3f us per query (%zu queries)\n", median_us,
-              queries.size());
   EXPECT_GT(checksum, 0.0);
-  // The grid gives the true nearest lane, not merely a fast one.
+  // The grid gives the true nearest lane, not merely a fast one. Its speed is measured by
+  // BM_NearestLane in bench/, never in a timed test.
   for (size_t i = 0; i < 300; ++i) {
     ASSERT_NEAR(net.NearestLane(queries[i])->distance,
                 BruteForceDistance(net, queries[i].position, LaneType::kDriving), 1e-9);
   }
-  // Generous bound (debug builds, sanitizers); the benchmark holds the real 2 us target.
-  EXPECT_LT(median_us, 50.0);
 }
 
 TEST(RoadNetworkCarla, ReadsCarlaLaneTypes) {
