@@ -21,12 +21,13 @@ constexpr int kExitBadInput = 2;
 constexpr const char* kUsage = R"(loopbench: a headless closed-loop driving benchmark.
 
 Usage:
-  loopbench run [--suite NAME|FILE] [--agent NAME] [--out DIR] [--overwrite]
+  loopbench run [--suite NAME|FILE] [--agent NAME] [--out DIR] [--overwrite] [--bev]
       Runs every route of a suite with one planner and prints the leaderboard table.
       --suite      built-in suite name or suite YAML file (default: town01_default)
       --agent      built-in planner (default: expert)
       --out        results folder (default: results/latest)
       --overwrite  replace a run already in --out
+      --bev        also write a top-view picture of each route (routes/<id>_bev.png)
   loopbench towns      Lists the built-in towns.
   loopbench planners   Lists the built-in planners.
   loopbench --help     Shows this help.
@@ -55,6 +56,8 @@ int Run(const std::vector<std::string>& args) {
       options.out_dir = FlagValue(args, &i);
     } else if (arg == "--overwrite") {
       options.overwrite = true;
+    } else if (arg == "--bev") {
+      options.bev = true;
     } else {
       throw loopbench::InputError("command line", arg, "unknown option of 'run' (see loopbench --help)");
     }

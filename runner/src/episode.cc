@@ -150,6 +150,7 @@ EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& plann
       outcome.trace.ticks.push_back(loop.Record(world));
       if (evaluator.Update(outcome.trace.ticks.back()) != metrics::EndReason::kNone) break;
     }
+    outcome.final_actors = world.actors();
   } catch (const std::exception& error) {
     // The world could not be built (SUMO refused to start): nothing was driven.
     status_override = "Failed - Simulation crashed";

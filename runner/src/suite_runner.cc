@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "loopbench/runner/suite_runner.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "loopbench/common/error.h"
 #include "loopbench/metrics/results_io.h"
 #include "loopbench/metrics/tables.h"
+#include "loopbench/render/bev.h"
 #include "loopbench/runner/episode.h"
 #include "loopbench/scenarios/suite.h"
 
@@ -40,6 +42,42 @@ void PrepareOutputFolder(const RunOptions& options) {
   std::error_code error;
   std::filesystem::create_directories(dir / "routes", error);
   if (error) throw InputError(dir.string(), "", "cannot create the results folder: " + error.message());
+}
+
+/// A top view of the whole route at the end of the episode.
+void WriteBevPicture(const PreparedEpisode& episode, const EpisodeOutcome& outcome,
+                     const std::filesystem::path& file) {
+  const auto& points = episode.header.route.points;
+  Vec2 low = points.front().pose.position;
+  Vec2 high = low;
+  for (const RoutePoint& point : points) {
+    low = {std::min(low.x, point.pose.position.x), std::min(low.y, point.pose.position.y)};
+    high = {std::max(high.x, point.pose.position.x), std::max(high.y, point.pose.position.y)};
+  }
+  constexpr double kMarginMetres = 30.0;
+  render::BevParams params;
+  params.metres_per_pixel = 0.25;
+  const auto pixels = [&](double metres) {
+    return static_cast<int>(std::min(2000.0, (metres + 2.0 * kMarginMetres) / params.metres_per_pixel));
+  };
+  params.width = pixels(high.x - low.x);
+  params.height = pixels(high.y - low.y);
+  params.metres_per_pixel = std::max({0.25, (high.x - low.x + 2.0 * kMarginMetres) / params.width,
+                                      (high.y - low.y + 2.0 * kMarginMetres) / params.height});
+  render::BevFrame frame;
+  frame.centre = (low + high) * 0.5;
+  frame.route = &episode.header.route;
+  frame.actors = outcome.final_actors;
+  frame.stop_lines = episode.header.stop_lines;
+  if (!outcome.trace.ticks.empty()) {
+    frame.ego = outcome.trace.ticks.back().ego;
+    frame.signals = outcome.trace.ticks.back().signals;
+  } else {
+    frame.ego.pose = points.front().pose;
+  }
+  for (const TickRecord& tick : outcome.trace.ticks) frame.ego_trail.push_back(tick.ego.pose.position);
+  const render::BevRenderer renderer(*episode.network, params);
+  render::WritePng(file, renderer.Render(frame), renderer.width(), renderer.height());
 }
 
 std::string FormatProgress(size_t done, size_t total, const metrics::RouteRecord& record) {
@@ -75,6 +113,9 @@ RunSummary RunSuite(const RunOptions& options,
     }
     WriteFileAtomically(options.out_dir / "routes" / (episode.spec.route_id + ".json"),
                         metrics::RecordToJson(outcome.record) + "\n");
+    if (options.bev) {
+      WriteBevPicture(episode, outcome, options.out_dir / "routes" / (episode.spec.route_id + "_bev.png"));
+    }
     run.records.push_back(outcome.record);
     metrics::WriteCheckpoint(options.out_dir / "checkpoint.json", run.records, route_count);
     if (progress) progress(FormatProgress(run.records.size(), episodes.size(), outcome.record));

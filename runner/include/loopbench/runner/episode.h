@@ -32,6 +32,7 @@ struct EpisodeOutcome {
   metrics::RouteRecord record;
   Trace trace;                 ///< Every tick, for recomputing scores and for tests.
   std::string failure_reason;  ///< Why the harness or planner ended it early, empty otherwise.
+  std::vector<ActorView> final_actors;  ///< The other actors at the last tick (for pictures).
 };
 
 /// Runs one episode to its end. Never throws for planner or simulator failures: those end the

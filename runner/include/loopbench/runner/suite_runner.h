@@ -16,6 +16,8 @@ struct RunOptions {
   std::string agent{"expert"};          ///< Built-in planner name.
   std::filesystem::path out_dir{"results/latest"};
   bool overwrite{false};                ///< Replace an existing run in out_dir.
+  bool bev{false};                      ///< Write routes/<id>_bev.png: the route, the ego's
+                                        ///< trail and the last tick, seen from above.
 };
 
 struct RunSummary {
