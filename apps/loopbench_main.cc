@@ -59,12 +59,12 @@ int Run(const std::vector<std::string>& args) {
     } else if (arg == "--bev") {
       options.bev = true;
     } else {
-      throw loopbench::InputError("command line", arg, "unknown option of 'run' (see loopbench --help)");
+      throw loopbench::InputError("command line", arg,
+                                  "unknown option of 'run' (see loopbench --help)");
     }
   }
-  const auto summary = loopbench::runner::RunSuite(options, [](const std::string& line) {
-    std::cout << line << std::endl;
-  });
+  const auto summary = loopbench::runner::RunSuite(
+      options, [](const std::string& line) { std::cout << line << std::endl; });
   std::cout << "\n" << summary.table_markdown << "\nResults: " << options.out_dir.string() << "\n";
   return kExitOk;
 }

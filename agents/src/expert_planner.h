@@ -3,6 +3,7 @@
 #pragma once
 
 #include "loopbench/agents/planner.h"
+
 #include "route_following.h"
 
 namespace loopbench::agents {

@@ -3,10 +3,11 @@
 #include <functional>
 #include <map>
 
-#include "baseline_planners.h"
-#include "expert_planner.h"
 #include "loopbench/agents/planner.h"
 #include "loopbench/common/error.h"
+
+#include "baseline_planners.h"
+#include "expert_planner.h"
 
 namespace loopbench::agents {
 
@@ -33,8 +34,10 @@ std::unique_ptr<Planner> MakePlanner(std::string_view name) {
   const auto found = Registry().find(name);
   if (found == Registry().end()) {
     std::string known;
-    for (const auto& known_name : BuiltInPlannerNames()) known += (known.empty() ? "" : ", ") + known_name;
-    throw InputError("--agent", std::string(name), "unknown planner; built-in planners are: " + known);
+    for (const auto& known_name : BuiltInPlannerNames())
+      known += (known.empty() ? "" : ", ") + known_name;
+    throw InputError("--agent", std::string(name),
+                     "unknown planner; built-in planners are: " + known);
   }
   return found->second();
 }

@@ -29,7 +29,8 @@ double RouteFollower::PurePursuitSteer(const DenseRoute& route, const EgoState& 
   // The rear axle is the pure-pursuit reference point of a bicycle model.
   const Vec2 rear_axle = ego.pose.ToWorld({-kWheelbase / 2.0, 0.0});
   size_t target = index_;
-  while (target + 1 < points.size() && Distance(points[target].pose.position, rear_axle) < lookahead) {
+  while (target + 1 < points.size() &&
+         Distance(points[target].pose.position, rear_axle) < lookahead) {
     ++target;
   }
   const Vec2 local = Pose2{rear_axle, ego.pose.heading}.ToLocal(points[target].pose.position);
@@ -62,7 +63,8 @@ VehicleControl AccelerationToControl(double acceleration, double speed) {
   if (acceleration >= 0.0) {
     // The model's throttle authority fades with speed; compensate roughly for drag.
     const double authority = kMaxAcceleration * std::max(0.2, 1.0 - speed / 40.0);
-    control.throttle = std::clamp((acceleration + 0.15 + 0.0025 * speed * speed) / authority, 0.0, 1.0);
+    control.throttle =
+        std::clamp((acceleration + 0.15 + 0.0025 * speed * speed) / authority, 0.0, 1.0);
   } else {
     control.brake = std::clamp(-acceleration / kMaxBraking, 0.0, 1.0);
   }

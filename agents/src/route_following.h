@@ -9,10 +9,10 @@
 namespace loopbench::agents {
 
 /// The vehicle constants the built-in planners assume (CARLA's Lincoln MKZ 2020).
-inline constexpr double kWheelbase = 2.875;        ///< m.
-inline constexpr double kMaxSteerAngle = 1.2217;   ///< rad at |steer| = 1.
-inline constexpr double kMaxAcceleration = 3.5;    ///< m/s^2 at full throttle.
-inline constexpr double kMaxBraking = 8.0;         ///< m/s^2 at full brake.
+inline constexpr double kWheelbase = 2.875;       ///< m.
+inline constexpr double kMaxSteerAngle = 1.2217;  ///< rad at |steer| = 1.
+inline constexpr double kMaxAcceleration = 3.5;   ///< m/s^2 at full throttle.
+inline constexpr double kMaxBraking = 8.0;        ///< m/s^2 at full brake.
 
 /// Follows a dense route: tracks the ego's route index and steers by pure pursuit.
 class RouteFollower {

@@ -13,9 +13,12 @@ namespace {
 // "vehicle", "walker") would put in the same class.
 const char* TypeId(ActorKind kind) {
   switch (kind) {
-    case ActorKind::kVehicle: return "vehicle";
-    case ActorKind::kPedestrian: return "walker.pedestrian";
-    case ActorKind::kStatic: return "static";
+    case ActorKind::kVehicle:
+      return "vehicle";
+    case ActorKind::kPedestrian:
+      return "walker.pedestrian";
+    case ActorKind::kStatic:
+      return "static";
   }
   return "static";
 }

@@ -28,9 +28,9 @@ void RedLightCriterion::Update(const TickRecord& tick) {
     if (Dot(ego_direction, UnitVector(line.lane_heading)) <= 0.0) continue;
     if (!SegmentsIntersect(tail_close, tail_far, line.left, line.right)) continue;
     const Vec2 centre = (line.left + line.right) * 0.5;
-    events_.push_back(
-        {"red_light", "Agent ran a red light " + line.signal_id + " at " + LocationText(centre),
-         coefficient_});
+    events_.push_back({"red_light",
+                       "Agent ran a red light " + line.signal_id + " at " + LocationText(centre),
+                       coefficient_});
     last_red_line_ = key;
   }
 }

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "loopbench/common/error.h"
+
 #include "py_format.h"
 
 namespace loopbench::metrics {
@@ -26,11 +27,12 @@ using Json = nlohmann::ordered_json;
 /// The order Bench2Drive's RouteRecord creates its infraction lists in (PENALTY_NAME_DICT, then
 /// route_timeout).
 constexpr const char* kRecordInfractionOrder[] = {
-    "collisions_layout",     "collisions_pedestrian", "collisions_vehicle",
-    "red_light",             "stop_infraction",       "outside_route_lanes",
+    "collisions_layout",     "collisions_pedestrian",
+    "collisions_vehicle",    "red_light",
+    "stop_infraction",       "outside_route_lanes",
     "min_speed_infractions", "yield_emergency_vehicle_infractions",
-    "scenario_timeouts",     "route_dev",             "vehicle_blocked",
-    "route_timeout"};
+    "scenario_timeouts",     "route_dev",
+    "vehicle_blocked",       "route_timeout"};
 
 /// The global record's 15 values, in statistics_manager's order, with their labels.
 struct ValueLabel {
@@ -88,8 +90,7 @@ Json RecordJson(const RouteRecord& record, bool with_index) {
   json["num_infractions"] = NumInfractions(record);
   json["infractions"] = InfractionsJson(record);
   // A completed route's RC is Python's int 100 in Bench2Drive's files.
-  const Json score_route =
-      record.score_route == 100.0 ? Json(100) : Json(record.score_route);
+  const Json score_route = record.score_route == 100.0 ? Json(100) : Json(record.score_route);
   json["scores"] = Json{{"score_route", score_route},
                         {"score_penalty", record.score_penalty},
                         {"score_composed", record.score_composed}};
@@ -199,7 +200,8 @@ Json GlobalRecordJson(const std::vector<RouteRecord>& records, int route_count,
     for (const char* key : kRecordInfractionOrder) {
       const auto found = record.infractions.find(key);
       if (std::string_view(key) == "outside_route_lanes") {
-        sums[key] += found == record.infractions.end() ? 0.0 : OutsideLanesKilometres(found->second);
+        sums[key] +=
+            found == record.infractions.end() ? 0.0 : OutsideLanesKilometres(found->second);
       } else {
         sums[key] += static_cast<double>(ListSize(record, key));
       }
@@ -409,10 +411,9 @@ void WriteCheckpoint(const std::filesystem::path& file, const std::vector<RouteR
         values.push_back(internal::PyFloat(per_km[entry.infraction_key]));
       }
     }
-    values.insert(values.begin(),
-                  {internal::PyFloat(scores_mean["score_composed"].get<double>()),
-                   internal::PyFloat(scores_mean["score_route"].get<double>()),
-                   internal::PyFloat(scores_mean["score_penalty"].get<double>())});
+    values.insert(values.begin(), {internal::PyFloat(scores_mean["score_composed"].get<double>()),
+                                   internal::PyFloat(scores_mean["score_route"].get<double>()),
+                                   internal::PyFloat(scores_mean["score_penalty"].get<double>())});
   } else {
     checkpoint["global_record"] = Json::object();
   }

@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "criteria_internal.h"
 #include "loopbench/common/error.h"
 #include "loopbench/metrics/criteria.h"
+
+#include "criteria_internal.h"
 #include "py_format.h"
 
 namespace loopbench::metrics {
@@ -140,11 +141,18 @@ RouteRecord RouteEvaluator::Finish(const std::string& status_override) const {
   } else {
     record.status = "Failed";
     switch (s.end_reason_) {
-      case EndReason::kBlocked: record.status += " - Agent got blocked"; break;
-      case EndReason::kDeviated: record.status += " - Agent deviated from the route"; break;
-      case EndReason::kTickLimit: record.status += " - TickRuntime"; break;
+      case EndReason::kBlocked:
+        record.status += " - Agent got blocked";
+        break;
+      case EndReason::kDeviated:
+        record.status += " - Agent deviated from the route";
+        break;
+      case EndReason::kTickLimit:
+        record.status += " - TickRuntime";
+        break;
       case EndReason::kNone:
-      case EndReason::kCompleted: break;
+      case EndReason::kCompleted:
+        break;
     }
   }
   record.duration_game = internal::PyRound(TickToSeconds(s.tick_count_), kLengthDigits);

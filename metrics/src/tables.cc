@@ -28,9 +28,9 @@ std::string FormatLeaderboardMarkdown(const std::vector<LeaderboardRow>& rows) {
   for (const LeaderboardRow& row : rows) {
     const SuiteSummary& s = row.summary;
     table += "| " + EscapeCell(row.name) + " | " + std::to_string(s.evaluated) + "/" +
-             std::to_string(s.route_count) + " | " + TwoDecimals(s.mean_route_completion) +
-             " | " + TwoDecimals(s.mean_infraction_score) + " | " + TwoDecimals(s.driving_score) +
-             " | " + TwoDecimals(s.success_rate * 100.0) + " |\n";
+             std::to_string(s.route_count) + " | " + TwoDecimals(s.mean_route_completion) + " | " +
+             TwoDecimals(s.mean_infraction_score) + " | " + TwoDecimals(s.driving_score) + " | " +
+             TwoDecimals(s.success_rate * 100.0) + " |\n";
   }
   return table;
 }

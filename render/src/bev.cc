@@ -160,9 +160,12 @@ Bgr LaneColour(const routes::Lane& lane) {
   if (lane.crossing) return palette::kCrossing;
   if (lane.walking_area) return palette::kSidewalk;
   switch (lane.type) {
-    case routes::LaneType::kDriving: return palette::kDrivingLane;
-    case routes::LaneType::kSidewalk: return palette::kSidewalk;
-    default: return palette::kOtherLane;
+    case routes::LaneType::kDriving:
+      return palette::kDrivingLane;
+    case routes::LaneType::kSidewalk:
+      return palette::kSidewalk;
+    default:
+      return palette::kOtherLane;
   }
 }
 
@@ -176,19 +179,26 @@ int LaneLayer(const routes::Lane& lane) {
 
 Bgr SignalColour(SignalState state) {
   switch (state) {
-    case SignalState::kRed: return palette::kSignalRed;
-    case SignalState::kYellow: return palette::kSignalYellow;
-    case SignalState::kGreen: return palette::kSignalGreen;
-    case SignalState::kOff: break;
+    case SignalState::kRed:
+      return palette::kSignalRed;
+    case SignalState::kYellow:
+      return palette::kSignalYellow;
+    case SignalState::kGreen:
+      return palette::kSignalGreen;
+    case SignalState::kOff:
+      break;
   }
   return palette::kSignalOff;
 }
 
 Bgr ActorColour(ActorKind kind) {
   switch (kind) {
-    case ActorKind::kVehicle: return palette::kVehicle;
-    case ActorKind::kPedestrian: return palette::kPedestrian;
-    case ActorKind::kStatic: return palette::kStatic;
+    case ActorKind::kVehicle:
+      return palette::kVehicle;
+    case ActorKind::kPedestrian:
+      return palette::kPedestrian;
+    case ActorKind::kStatic:
+      return palette::kStatic;
   }
   return palette::kVehicle;
 }
@@ -203,10 +213,9 @@ BevRenderer::BevRenderer(const routes::RoadNetwork& network, const BevParams& pa
   }
   if (params.width <= 0 || params.height <= 0 || params.width > kMaxSide ||
       params.height > kMaxSide) {
-    throw std::invalid_argument("BevParams: width and height must be in [1, " +
-                                std::to_string(kMaxSide) + "], got " +
-                                std::to_string(params.width) + " x " +
-                                std::to_string(params.height));
+    throw std::invalid_argument(
+        "BevParams: width and height must be in [1, " + std::to_string(kMaxSide) + "], got " +
+        std::to_string(params.width) + " x " + std::to_string(params.height));
   }
 }
 

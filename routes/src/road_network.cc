@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "loopbench/common/error.h"
+
 #include "xml_input.h"
 
 namespace loopbench::routes {
@@ -91,7 +92,7 @@ struct Segment {
   Vec2 b;
   int lane{-1};
   double s0{0.0};  // arc length of `a` along the lane
-  Vec2 d;                 // b - a
+  Vec2 d;          // b - a
   double inverse_length_squared{0.0};
 };
 
@@ -247,11 +248,10 @@ struct RoadNetwork::Impl {
       }
       // Whatever lies outside the square of rings 0..ring is at least `bound` away.
       if (best.segment >= 0) {
-        const double bound = std::min(
-            {point.x - (grid.origin.x + (cx - ring) * kCellSize),
-             grid.origin.x + (cx + ring + 1) * kCellSize - point.x,
-             point.y - (grid.origin.y + (cy - ring) * kCellSize),
-             grid.origin.y + (cy + ring + 1) * kCellSize - point.y});
+        const double bound = std::min({point.x - (grid.origin.x + (cx - ring) * kCellSize),
+                                       grid.origin.x + (cx + ring + 1) * kCellSize - point.x,
+                                       point.y - (grid.origin.y + (cy - ring) * kCellSize),
+                                       grid.origin.y + (cy + ring + 1) * kCellSize - point.y});
         // Strict, with margin, so that an equally close lane of a lower index is still found.
         if (bound > 0.0 && best.distance_squared + 1e-9 < bound * bound) break;
       }
@@ -278,8 +278,8 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
     char dot = 0;
     std::istringstream stream(version.value());
     if (!(stream >> major >> dot >> minor) || dot != '.') {
-      input.Fail(net, "attribute version", std::string("\"") + version.value() +
-                                               "\" is not a version number");
+      input.Fail(net, "attribute version",
+                 std::string("\"") + version.value() + "\" is not a version number");
     }
     if (major > kMaxNetVersionMajor ||
         (major == kMaxNetVersionMajor && minor > kMaxNetVersionMinor)) {
@@ -318,8 +318,8 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
       if (bar == std::string::npos) break;
       start = bar + 1;
     }
-    const size_t lane_count =
-        static_cast<size_t>(std::distance(edge.children("lane").begin(), edge.children("lane").end()));
+    const size_t lane_count = static_cast<size_t>(
+        std::distance(edge.children("lane").begin(), edge.children("lane").end()));
     int position_in_edge = 0;
     for (const pugi::xml_node lane_node : edge.children("lane")) {
       Lane lane;
@@ -330,11 +330,10 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
                       function == "walkingarea" || (!edge_id.empty() && edge_id[0] == ':');
       lane.crossing = function == "crossing";
       lane.walking_area = function == "walkingarea";
-      const std::string_view piece =
-          lane_types.size() == lane_count && lane.index >= 0 &&
-                  static_cast<size_t>(lane.index) < lane_types.size()
-              ? lane_types[static_cast<size_t>(lane.index)]
-              : std::string_view();
+      const std::string_view piece = lane_types.size() == lane_count && lane.index >= 0 &&
+                                             static_cast<size_t>(lane.index) < lane_types.size()
+                                         ? lane_types[static_cast<size_t>(lane.index)]
+                                         : std::string_view();
       lane.type = ClassifyLane(lane_node, piece);
       if (lane.crossing || lane.walking_area) lane.type = LaneType::kOther;
       lane.speed_limit = input.RequiredNumber(lane_node, "speed");
@@ -342,8 +341,8 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
       const std::string shape_text = input.RequiredText(lane_node, "shape");
       std::optional<std::vector<Vec2>> shape = ParseShape(shape_text);
       if (!shape) {
-        input.Fail(lane_node, "attribute shape", "cannot parse \"" + shape_text.substr(0, 60) +
-                                                     "\" as \"x,y x,y ...\"");
+        input.Fail(lane_node, "attribute shape",
+                   "cannot parse \"" + shape_text.substr(0, 60) + "\" as \"x,y x,y ...\"");
       }
       if (shape->size() < 2) input.Fail(lane_node, "attribute shape", "fewer than two points");
       lane.shape = std::move(*shape);
@@ -455,8 +454,8 @@ std::vector<LanePosition> RoadNetwork::LanesWithin(const Pose2& pose, double rad
   const int y1 = std::min(grid.ny - 1, grid.CellY(pose.position.y + radius));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
-      const size_t cell = static_cast<size_t>(y) * static_cast<size_t>(grid.nx) +
-                          static_cast<size_t>(x);
+      const size_t cell =
+          static_cast<size_t>(y) * static_cast<size_t>(grid.nx) + static_cast<size_t>(x);
       for (int k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
         consider(grid.cell_items[static_cast<size_t>(k)]);
       }

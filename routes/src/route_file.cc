@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "loopbench/common/error.h"
+
 #include "xml_input.h"
 
 namespace loopbench::routes {
@@ -31,8 +32,8 @@ std::vector<RouteSpec> LoadRouteFile(const std::filesystem::path& route_file) {
   if (!root) throw InputError(input.file_name(), "root element", "not a route file (no <routes>)");
   const std::string_view frame = root.attribute("frame").value();
   if (!frame.empty() && frame != "net" && frame != "carla") {
-    input.Fail(root, "attribute frame", "must be \"net\" or \"carla\", not \"" +
-                                            std::string(frame) + "\"");
+    input.Fail(root, "attribute frame",
+               "must be \"net\" or \"carla\", not \"" + std::string(frame) + "\"");
   }
 
   std::vector<RouteSpec> routes;
@@ -67,10 +68,10 @@ std::vector<RouteSpec> LoadRouteFile(const std::filesystem::path& route_file) {
           throw InputError(input.file_name(),
                            place + " keypoint " + std::to_string(keypoint_index) + " (line " +
                                std::to_string(input.LineOf(point.offset_debug())) + ")",
-                           point.attribute(name) ? std::string("attribute ") + name + " \"" +
-                                                       point.attribute(name).value() +
-                                                       "\" is not a number"
-                                                 : std::string("attribute ") + name + " missing");
+                           point.attribute(name)
+                               ? std::string("attribute ") + name + " \"" +
+                                     point.attribute(name).value() + "\" is not a number"
+                               : std::string("attribute ") + name + " missing");
         }
         return *value;
       };

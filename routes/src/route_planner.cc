@@ -68,8 +68,7 @@ class Planner {
       const int next = connection.via_lane >= 0 ? connection.via_lane : connection.to_lane;
       AddSuccessor(connection.from_lane, next);
       if (connection.via_lane >= 0) {
-        junction_option_[static_cast<size_t>(connection.via_lane)] =
-            OptionOf(connection.direction);
+        junction_option_[static_cast<size_t>(connection.via_lane)] = OptionOf(connection.direction);
         // Some nets list no connection out of an internal lane; its connection's target is next.
         if (!has_outgoing[static_cast<size_t>(connection.via_lane)]) {
           AddSuccessor(connection.via_lane, connection.to_lane);
@@ -131,9 +130,9 @@ class Planner {
     const LanePosition* best = &candidates.front();
     double best_score = kInfinity;
     for (const LanePosition& candidate : candidates) {
-      const double score = candidate.distance +
-                           (has_heading ? kHeadingWeight * std::abs(candidate.heading_difference)
-                                        : 0.0);
+      const double score =
+          candidate.distance +
+          (has_heading ? kHeadingWeight * std::abs(candidate.heading_difference) : 0.0);
       if (score < best_score - 1e-9) {
         best_score = score;
         best = &candidate;
@@ -159,8 +158,8 @@ class Planner {
     double best_goal_cost = kInfinity;
     const auto offer = [&](int lane, const Label& label) {
       if (lane == goal.lane) {
-        const double from = label.entry == Entry::kLaneChange ? label.change_start_s
-                                                              : label.entry_s;
+        const double from =
+            label.entry == Entry::kLaneChange ? label.change_start_s : label.entry_s;
         if (goal.s >= from) {
           const double cost = label.entry_cost + goal.s - label.entry_s;
           if (cost < best_goal_cost - 1e-9) {
@@ -312,8 +311,8 @@ class Planner {
     point.pose = LanePose(piece.lane, s);
     point.speed_limit = lane.speed_limit;
     point.in_junction = lane.internal;
-    point.option = lane.internal ? junction_option_[static_cast<size_t>(piece.lane)]
-                                 : RoadOption::kLaneFollow;
+    point.option =
+        lane.internal ? junction_option_[static_cast<size_t>(piece.lane)] : RoadOption::kLaneFollow;
     if (piece.from_lane >= 0 && s <= piece.blend_to + 1e-9) {
       // Blend from the old lane's centre line to the new one's at the same arc length.
       const double span = piece.blend_to - piece.blend_from;
@@ -330,9 +329,9 @@ class Planner {
   const RoadNetwork& network_;
   const std::vector<Lane>& lanes_;
   std::string source_;
-  std::vector<std::vector<int>> successors_;   // by connection, through internal lanes
-  std::vector<std::vector<int>> neighbours_;   // adjacent driving lanes of the same edge
-  std::vector<RoadOption> junction_option_;    // for internal lanes
+  std::vector<std::vector<int>> successors_;  // by connection, through internal lanes
+  std::vector<std::vector<int>> neighbours_;  // adjacent driving lanes of the same edge
+  std::vector<RoadOption> junction_option_;   // for internal lanes
 };
 
 }  // namespace
@@ -340,9 +339,9 @@ class Planner {
 DenseRoute PlanRoute(const RoadNetwork& network, const std::vector<Vec2>& keypoints,
                      const std::string& source, double spacing, double max_match_distance) {
   if (keypoints.size() < 2) {
-    throw InputError(source, "keypoints",
-                     "a route needs at least two keypoints, got " +
-                         std::to_string(keypoints.size()));
+    throw InputError(
+        source, "keypoints",
+        "a route needs at least two keypoints, got " + std::to_string(keypoints.size()));
   }
   if (!(spacing > 0.0)) throw InputError(source, "spacing", "must be positive");
   const Planner planner(network, source);

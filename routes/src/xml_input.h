@@ -24,7 +24,8 @@ class XmlInput {
   /// "<name id="..."> (line N)"-style description of an element for error places.
   std::string Describe(const pugi::xml_node& node, const char* id_attribute = "id") const;
 
-  /// Throws InputError at `node`; `what` is appended to the element description (e.g. "attribute x").
+  /// Throws InputError at `node`; `what` is appended to the element description (e.g. "attribute
+  /// x").
   [[noreturn]] void Fail(const pugi::xml_node& node, const std::string& what,
                          const std::string& reason) const;
 

@@ -11,6 +11,7 @@
 #include "loopbench/common/random.h"
 #include "loopbench/routes/route_planner.h"
 #include "loopbench/sim/world.h"
+
 #include "scripted_actor.h"
 
 namespace loopbench::runner {
@@ -113,7 +114,8 @@ EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& plann
 
     EpisodeLoop loop(episode, planner);
     for (const auto& actor_spec : episode.spec.actors) {
-      sim::ScriptedActorSpec spec{actor_spec.kind, actor_spec.pose, actor_spec.length, actor_spec.width};
+      sim::ScriptedActorSpec spec{actor_spec.kind, actor_spec.pose, actor_spec.length,
+                                  actor_spec.width};
       loop.actors.emplace_back(actor_spec, world.AddScriptedActor(spec));
     }
 

@@ -41,7 +41,8 @@ void PrepareOutputFolder(const RunOptions& options) {
   }
   std::error_code error;
   std::filesystem::create_directories(dir / "routes", error);
-  if (error) throw InputError(dir.string(), "", "cannot create the results folder: " + error.message());
+  if (error)
+    throw InputError(dir.string(), "", "cannot create the results folder: " + error.message());
 }
 
 /// A top view of the whole route at the end of the episode.
@@ -58,7 +59,8 @@ void WriteBevPicture(const PreparedEpisode& episode, const EpisodeOutcome& outco
   render::BevParams params;
   params.metres_per_pixel = 0.25;
   const auto pixels = [&](double metres) {
-    return static_cast<int>(std::min(2000.0, (metres + 2.0 * kMarginMetres) / params.metres_per_pixel));
+    return static_cast<int>(
+        std::min(2000.0, (metres + 2.0 * kMarginMetres) / params.metres_per_pixel));
   };
   params.width = pixels(high.x - low.x);
   params.height = pixels(high.y - low.y);
@@ -75,7 +77,8 @@ void WriteBevPicture(const PreparedEpisode& episode, const EpisodeOutcome& outco
   } else {
     frame.ego.pose = points.front().pose;
   }
-  for (const TickRecord& tick : outcome.trace.ticks) frame.ego_trail.push_back(tick.ego.pose.position);
+  for (const TickRecord& tick : outcome.trace.ticks)
+    frame.ego_trail.push_back(tick.ego.pose.position);
   const render::BevRenderer renderer(*episode.network, params);
   render::WritePng(file, renderer.Render(frame), renderer.width(), renderer.height());
 }
@@ -104,7 +107,8 @@ RunSummary RunSuite(const RunOptions& options,
   const int route_count = static_cast<int>(episodes.size());
   for (const PreparedEpisode& episode : episodes) {
     EpisodeOutcome outcome = RunEpisode(episode, *planner);
-    timings << (run.records.empty() ? "\n" : ",\n") << "    {\"route_id\": \"" << outcome.record.route_id
+    timings << (run.records.empty() ? "\n" : ",\n") << "    {\"route_id\": \""
+            << outcome.record.route_id
             << "\", \"duration_system\": " << outcome.record.duration_system << "}";
     // Wall time is not deterministic: it lives in timings.json only.
     outcome.record.duration_system = 0.0;
@@ -114,7 +118,8 @@ RunSummary RunSuite(const RunOptions& options,
     WriteFileAtomically(options.out_dir / "routes" / (episode.spec.route_id + ".json"),
                         metrics::RecordToJson(outcome.record) + "\n");
     if (options.bev) {
-      WriteBevPicture(episode, outcome, options.out_dir / "routes" / (episode.spec.route_id + "_bev.png"));
+      WriteBevPicture(episode, outcome,
+                      options.out_dir / "routes" / (episode.spec.route_id + "_bev.png"));
     }
     run.records.push_back(outcome.record);
     metrics::WriteCheckpoint(options.out_dir / "checkpoint.json", run.records, route_count);
@@ -124,16 +129,17 @@ RunSummary RunSuite(const RunOptions& options,
 
   metrics::WriteMerged(options.out_dir / "merged.json", run.records, route_count);
   run.summary = metrics::Summarise(run.records, route_count);
-  run.table_markdown = metrics::FormatLeaderboardMarkdown(
-      {{options.agent + " on " + suite.name, run.summary}});
+  run.table_markdown =
+      metrics::FormatLeaderboardMarkdown({{options.agent + " on " + suite.name, run.summary}});
   WriteFileAtomically(options.out_dir / "leaderboard.md", run.table_markdown);
   WriteFileAtomically(options.out_dir / "timings.json", timings.str());
   std::ostringstream manifest;
   manifest << "{\n  \"loopbench_version\": \"" << LOOPBENCH_VERSION << "\",\n  \"suite\": \""
            << suite.name << "\",\n  \"suite_file\": \"" << suite.file.string()
-           << "\",\n  \"agent\": \"" << options.agent << "\",\n  \"privileged\": "
-           << (planner->privileged() ? "true" : "false") << ",\n  \"suite_seed\": " << suite.seed
-           << ",\n  \"routes\": " << route_count << "\n}\n";
+           << "\",\n  \"agent\": \"" << options.agent
+           << "\",\n  \"privileged\": " << (planner->privileged() ? "true" : "false")
+           << ",\n  \"suite_seed\": " << suite.seed << ",\n  \"routes\": " << route_count
+           << "\n}\n";
   WriteFileAtomically(options.out_dir / "manifest.json", manifest.str());
   return run;
 }

@@ -23,7 +23,8 @@ class YamlReader {
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& reason) const {
     const YAML::Mark mark = node.Mark();
     std::string place;
-    if (mark.line >= 0) place = "line " + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+    if (mark.line >= 0)
+      place = "line " + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
     throw InputError(file_.string(), place, reason);
   }
 
@@ -63,7 +64,8 @@ class YamlReader {
     return node.as<std::string>();
   }
 
-  std::vector<double> NumberList(const YAML::Node& node, size_t size, const std::string& what) const {
+  std::vector<double> NumberList(const YAML::Node& node, size_t size,
+                                 const std::string& what) const {
     if (!node.IsSequence() || node.size() != size) {
       Fail(node, what + " must be a list of " + std::to_string(size) + " numbers");
     }
@@ -149,10 +151,10 @@ Suite LoadSuite(const std::filesystem::path& file) {
   try {
     root = YAML::LoadFile(file.string());
   } catch (const YAML::ParserException& error) {
-    throw InputError(file.string(),
-                     "line " + std::to_string(error.mark.line + 1) + ":" +
-                         std::to_string(error.mark.column + 1),
-                     "malformed YAML: " + error.msg);
+    throw InputError(
+        file.string(),
+        "line " + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1),
+        "malformed YAML: " + error.msg);
   }
   const YamlReader reader(file);
   reader.RequireKeys(root, {"name", "town", "seed", "background_vehicles", "routes"}, "the suite");
@@ -166,14 +168,18 @@ Suite LoadSuite(const std::filesystem::path& file) {
   try {
     // A relative town path is relative to the suite file.
     const std::filesystem::path candidate = file.parent_path() / town_name;
-    town = routes::ResolveTown(std::filesystem::is_regular_file(candidate) ? candidate.string() : town_name);
+    town = routes::ResolveTown(std::filesystem::is_regular_file(candidate) ? candidate.string()
+                                                                           : town_name);
   } catch (const InputError& error) {
     reader.Fail(town_node, "town '" + town_name + "': " + error.reason());
   }
   const int background_vehicles =
-      root["background_vehicles"] ? static_cast<int>(reader.Number(root["background_vehicles"], "background_vehicles")) : 0;
+      root["background_vehicles"]
+          ? static_cast<int>(reader.Number(root["background_vehicles"], "background_vehicles"))
+          : 0;
   const YAML::Node routes = reader.Required(root, "routes", "the suite");
-  if (!routes.IsSequence() || routes.size() == 0) reader.Fail(routes, "routes must be a non-empty list");
+  if (!routes.IsSequence() || routes.size() == 0)
+    reader.Fail(routes, "routes must be a non-empty list");
   std::set<std::string> ids;
   for (const auto& route : routes) {
     EpisodeSpec episode = ParseRoute(reader, route, suite, town, town_name, background_vehicles);
@@ -193,9 +199,11 @@ std::filesystem::path ResolveSuite(const std::string& name_or_path) {
   if (std::filesystem::is_regular_file(built_in)) return built_in;
   std::string known;
   for (const auto& entry : std::filesystem::directory_iterator(LOOPBENCH_SUITES_DIR)) {
-    if (entry.path().extension() == ".yaml") known += (known.empty() ? "" : ", ") + entry.path().stem().string();
+    if (entry.path().extension() == ".yaml")
+      known += (known.empty() ? "" : ", ") + entry.path().stem().string();
   }
-  throw InputError("--suite", name_or_path, "neither a file nor a built-in suite (built-in: " + known + ")");
+  throw InputError("--suite", name_or_path,
+                   "neither a file nor a built-in suite (built-in: " + known + ")");
 }
 
 }  // namespace loopbench::scenarios

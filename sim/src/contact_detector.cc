@@ -20,9 +20,7 @@ namespace {
 // User data of the ego body; actors carry their ActorId value (never 0).
 constexpr std::uintptr_t kEgoTag = 0;
 
-std::uintptr_t TagOf(b2Fixture* fixture) {
-  return fixture->GetBody()->GetUserData().pointer;
-}
+std::uintptr_t TagOf(b2Fixture* fixture) { return fixture->GetBody()->GetUserData().pointer; }
 
 // Collects the actors whose sensor overlap with the ego began during b2World::Step.
 class BeginListener : public b2ContactListener {
@@ -46,7 +44,9 @@ struct BodyRecord {
 }  // namespace
 
 struct ContactDetector::Impl {
-  explicit Impl(Vec2 o) : origin(o), world(b2Vec2(0.0f, 0.0f)) { world.SetContactListener(&listener); }
+  explicit Impl(Vec2 o) : origin(o), world(b2Vec2(0.0f, 0.0f)) {
+    world.SetContactListener(&listener);
+  }
 
   // Creates a dynamic, never-sleeping body: Box2D 2.4.1 makes no contact between kinematic
   // bodies, nor while a body sleeps (DESIGN.md, Contacts).
@@ -64,7 +64,8 @@ struct ContactDetector::Impl {
 
   // (Re)builds the body's single sensor box when its size changed.
   static void Shape(BodyRecord* record, double length, double width) {
-    if (record->length == length && record->width == width && record->body->GetFixtureList()) return;
+    if (record->length == length && record->width == width && record->body->GetFixtureList())
+      return;
     if (b2Fixture* old = record->body->GetFixtureList()) record->body->DestroyFixture(old);
     b2PolygonShape box;
     box.SetAsBox(static_cast<float>(0.5 * length), static_cast<float>(0.5 * width));

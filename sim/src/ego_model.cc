@@ -45,12 +45,12 @@ void EgoModel::Step(const VehicleControl& control, double dt) {
   double speed = speed_;
 
   // CARLA: steer > 0 turns right, i.e. clockwise, i.e. a negative wheel angle in our frame.
-  const double target_wheel_angle =
-      std::clamp(-control.steer, -1.0, 1.0) * params_.max_steer_angle;
+  const double target_wheel_angle = std::clamp(-control.steer, -1.0, 1.0) * params_.max_steer_angle;
   const double max_wheel_change = params_.max_steer_rate * h;
 
   for (int i = 0; i < kSubsteps; ++i) {
-    wheel_angle += std::clamp(target_wheel_angle - wheel_angle, -max_wheel_change, max_wheel_change);
+    wheel_angle +=
+        std::clamp(target_wheel_angle - wheel_angle, -max_wheel_change, max_wheel_change);
 
     // Drive force: forward gear fades out towards max_speed, reverse towards max_reverse_speed.
     double drive = 0.0;

@@ -53,11 +53,12 @@ Vec2 FrontOf(const Pose2& centre, double length) {
 bool AllowsPassenger(const std::string& lane_id) {
   const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane_id);
   // An empty list means every class is allowed.
-  return allowed.empty() ||
-         std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
+  return allowed.empty() || std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
 }
 
-std::string LaneOf(const std::string& edge, int index) { return edge + "_" + std::to_string(index); }
+std::string LaneOf(const std::string& edge, int index) {
+  return edge + "_" + std::to_string(index);
+}
 
 double MinDistanceToShape(const libsumo::TraCIPositionVector& shape, Vec2 point) {
   double best = INFINITY;
@@ -88,16 +89,26 @@ SumoTraffic::SumoTraffic(const SumoTrafficParams& params, std::function<ActorId(
   const std::string step = std::to_string(kTickSeconds);
   try {
     libsumo::Simulation::start({"sumo",
-                                "--net-file", params.net_file.string(),
-                                "--step-length", step,
-                                "--default.action-step-length", step,
-                                "--seed", std::to_string(params.seed % 2147483647u),
-                                "--no-step-log", "true",
-                                "--no-warnings", "true",
-                                "--duration-log.disable", "true",
-                                "--collision.action", "none",
-                                "--time-to-teleport", "-1",
-                                "--xml-validation", "never"});
+                                "--net-file",
+                                params.net_file.string(),
+                                "--step-length",
+                                step,
+                                "--default.action-step-length",
+                                step,
+                                "--seed",
+                                std::to_string(params.seed % 2147483647u),
+                                "--no-step-log",
+                                "true",
+                                "--no-warnings",
+                                "true",
+                                "--duration-log.disable",
+                                "true",
+                                "--collision.action",
+                                "none",
+                                "--time-to-teleport",
+                                "-1",
+                                "--xml-validation",
+                                "never"});
   } catch (const std::exception& error) {
     g_sumo_in_use = false;
     RethrowAsRuntimeError(error);
@@ -167,7 +178,8 @@ void SumoTraffic::InsertMirrored(Mirrored* mirrored) {
   } catch (const libsumo::TraCIException&) {
     // Off the road: any route will do.
   }
-  const std::string route = "lb_route_" + mirrored->sumo_id + "_" + std::to_string(next_sumo_index_++);
+  const std::string route =
+      "lb_route_" + mirrored->sumo_id + "_" + std::to_string(next_sumo_index_++);
   libsumo::Route::add(route, {edge});
   libsumo::Vehicle::add(mirrored->sumo_id, route, mirrored->type, "now", lane, pos, "0");
   // SUMO must not drive it: no speed checks, no lane changes of its own.
@@ -225,7 +237,8 @@ std::vector<std::string> SumoTraffic::RandomRoute(const std::string& origin) {
     const std::string& destination = edges_[static_cast<std::size_t>(index)];
     if (destination == origin) continue;
     try {
-      const libsumo::TraCIStage stage = libsumo::Simulation::findRoute(origin, destination, kDefaultType);
+      const libsumo::TraCIStage stage =
+          libsumo::Simulation::findRoute(origin, destination, kDefaultType);
       if (!stage.edges.empty()) return stage.edges;
     } catch (const libsumo::TraCIException&) {
       // Unreachable destination: try another.
@@ -243,7 +256,8 @@ ActorId SumoTraffic::AddTrafficVehicle(const Pose2& pose, double speed) {
     const std::string route = "lb_route_" + sumo_id;
     libsumo::Route::add(route, RandomRoute(road.edgeID));
     libsumo::Vehicle::add(sumo_id, route, kDefaultType, "now", std::to_string(road.laneIndex),
-                          std::to_string(std::max(0.0, road.pos)), std::to_string(std::max(0.0, speed)));
+                          std::to_string(std::max(0.0, road.pos)),
+                          std::to_string(std::max(0.0, speed)));
     const ActorId id = allocate_id_();
     driven_[id] = Driven{sumo_id, ActorKind::kVehicle, /*replace_on_arrival=*/false};
     return id;
@@ -372,7 +386,8 @@ SignalState SumoTraffic::Signal(const std::string& signal_id, int link_index) co
   } catch (const libsumo::TraCIException&) {
     return SignalState::kOff;
   }
-  if (link_index < 0 || static_cast<std::size_t>(link_index) >= state.size()) return SignalState::kOff;
+  if (link_index < 0 || static_cast<std::size_t>(link_index) >= state.size())
+    return SignalState::kOff;
   switch (state[static_cast<std::size_t>(link_index)]) {
     case 'r':
     case 's':  // stop sign semantics: the ego must stop, as at red

@@ -88,11 +88,11 @@ class SumoTraffic {
   std::function<ActorId()> allocate_id_;
   RandomStream random_;
   int background_target_{0};
-  std::vector<std::string> edges_;          // passenger edges, sorted
-  std::vector<std::string> origin_edges_;   // preferred origins, sorted
+  std::vector<std::string> edges_;         // passenger edges, sorted
+  std::vector<std::string> origin_edges_;  // preferred origins, sorted
   Mirrored ego_;
-  std::map<ActorId, Mirrored> mirrored_;     // scripted actors, by id
-  std::map<ActorId, Driven> driven_;         // SUMO-driven vehicles, by id
+  std::map<ActorId, Mirrored> mirrored_;        // scripted actors, by id
+  std::map<ActorId, Driven> driven_;            // SUMO-driven vehicles, by id
   std::map<std::string, ActorId> pedestrians_;  // SUMO persons seen, by SUMO id
   std::uint64_t next_sumo_index_{0};
   std::vector<ActorView> actors_;

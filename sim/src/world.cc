@@ -62,7 +62,8 @@ ActorId World::AddScriptedActor(const ScriptedActorSpec& spec) {
 
 void World::SetActorPose(ActorId id, const Pose2& pose, Vec2 velocity) {
   const auto it = impl_->scripted.find(id);
-  if (it == impl_->scripted.end()) throw std::invalid_argument("SetActorPose: not a scripted actor");
+  if (it == impl_->scripted.end())
+    throw std::invalid_argument("SetActorPose: not a scripted actor");
   it->second.pose = pose;
   it->second.velocity = velocity;
 }

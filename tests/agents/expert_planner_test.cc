@@ -1,11 +1,13 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
+#include "expert_planner.h"
+
 #include <gtest/gtest.h>
 
-#include "baseline_planners.h"
-#include "expert_planner.h"
 #include "loopbench/agents/planner.h"
 #include "loopbench/common/error.h"
+
+#include "baseline_planners.h"
 
 namespace loopbench::agents {
 namespace {
@@ -14,7 +16,8 @@ class ExpertTest : public ::testing::Test {
  protected:
   void SetUp() override {
     for (int i = 0; i <= 300; ++i) {
-      route_.points.push_back({{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, 13.89});
+      route_.points.push_back(
+          {{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, 13.89});
     }
     observation_.dense_route = &route_;
     observation_.actors = &actors_;
@@ -85,7 +88,7 @@ TEST_F(ExpertTest, StopsAtARedLightAndGoesOnGreen) {
 TEST_F(ExpertTest, SteersLeftWhenRightOfTheRoute) {
   ExpertPlanner expert;
   expert.Reset(0);
-  SetEgo(10.0, 5.0, -1.0);  // one metre right of the centre line
+  SetEgo(10.0, 5.0, -1.0);                          // one metre right of the centre line
   EXPECT_LT(expert.Step(observation_).steer, 0.0);  // CARLA: negative steer turns left
 }
 

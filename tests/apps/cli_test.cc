@@ -18,7 +18,8 @@ struct CommandResult {
 };
 
 CommandResult RunLoopbench(const std::string& arguments) {
-  const std::string command = std::string(LOOPBENCH_BINARY_DIR) + "/bin/loopbench " + arguments + " 2>&1";
+  const std::string command =
+      std::string(LOOPBENCH_BINARY_DIR) + "/bin/loopbench " + arguments + " 2>&1";
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -33,7 +34,8 @@ class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("loopbench_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("loopbench_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
@@ -68,7 +70,8 @@ TEST_F(CliTest, MissingSuiteFileStopsWithItsName) {
 }
 
 TEST_F(CliTest, MalformedSuiteStopsWithFileAndLine) {
-  const auto suite = Write("bad.yaml", "name: x\ntown: town01_grid\nroutes:\n  - id: a\n    keypoints: [[0, 0], [1\n");
+  const auto suite = Write(
+      "bad.yaml", "name: x\ntown: town01_grid\nroutes:\n  - id: a\n    keypoints: [[0, 0], [1\n");
   const auto result = RunLoopbench(RunArgs(suite));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("bad.yaml: line "), std::string::npos) << result.output;
@@ -77,8 +80,9 @@ TEST_F(CliTest, MalformedSuiteStopsWithFileAndLine) {
 
 TEST_F(CliTest, MalformedNetStopsWithTheNetFile) {
   Write("broken.net.xml", "<net version=\"1.9\"><edge id=\"e\"><lane id=\"e_0\" ");
-  const auto suite = Write("suite.yaml",
-                           "name: x\ntown: broken.net.xml\nroutes:\n  - id: a\n    keypoints: [[0, 0], [10, 0]]\n");
+  const auto suite = Write(
+      "suite.yaml",
+      "name: x\ntown: broken.net.xml\nroutes:\n  - id: a\n    keypoints: [[0, 0], [10, 0]]\n");
   const auto result = RunLoopbench(RunArgs(suite));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("broken.net.xml"), std::string::npos) << result.output;
@@ -86,9 +90,10 @@ TEST_F(CliTest, MalformedNetStopsWithTheNetFile) {
 }
 
 TEST_F(CliTest, RouteOffTheRoadStopsWithTheKeypoint) {
-  const auto suite = Write("suite.yaml",
-                           "name: x\ntown: town01_grid\nroutes:\n  - id: ok\n    keypoints: [[20, 197], [180, 197]]\n"
-                           "  - id: lost\n    keypoints: [[20, 197], [100, 100]]\n");
+  const auto suite = Write(
+      "suite.yaml",
+      "name: x\ntown: town01_grid\nroutes:\n  - id: ok\n    keypoints: [[20, 197], [180, 197]]\n"
+      "  - id: lost\n    keypoints: [[20, 197], [100, 100]]\n");
   const auto result = RunLoopbench(RunArgs(suite));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("suite.yaml:6"), std::string::npos) << result.output;
@@ -97,8 +102,9 @@ TEST_F(CliTest, RouteOffTheRoadStopsWithTheKeypoint) {
 }
 
 TEST_F(CliTest, UnknownAgentAndOptionAreRefused) {
-  const auto suite = Write("suite.yaml",
-                           "name: x\ntown: town01_grid\nroutes:\n  - id: ok\n    keypoints: [[20, 197], [180, 197]]\n");
+  const auto suite = Write(
+      "suite.yaml",
+      "name: x\ntown: town01_grid\nroutes:\n  - id: ok\n    keypoints: [[20, 197], [180, 197]]\n");
   auto result = RunLoopbench(RunArgs(suite) + " --agent nobody");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("expert"), std::string::npos) << result.output;

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
-#include <gtest/gtest.h>
-
 #include "loopbench/common/random.h"
+
+#include <gtest/gtest.h>
 
 namespace loopbench {
 namespace {

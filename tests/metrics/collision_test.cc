@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
-#include <gtest/gtest.h>
-
 #include <map>
 
+#include <gtest/gtest.h>
+
 #include "loopbench/metrics/criteria.h"
+
 #include "trace_builders.h"
 
 namespace loopbench::metrics {

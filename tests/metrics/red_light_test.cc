@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
-#include <gtest/gtest.h>
-
 #include <numbers>
 
+#include <gtest/gtest.h>
+
 #include "loopbench/metrics/criteria.h"
+
 #include "trace_builders.h"
 
 namespace loopbench::metrics {
@@ -62,8 +63,8 @@ TEST(RedLight, CrossingAgainstTheLaneDirectionDoesNotCount) {
   header.stop_lines = {LineAt(50.0, "tls1", 0.0)};
   Trace trace{header, {}};
   for (int i = 0; i < 400; ++i) {
-    trace.ticks.push_back(MakeTick(i + 1, 120.0 - 0.25 * i, 0.0, 5.0, std::numbers::pi, 1,
-                                   SignalState::kRed));
+    trace.ticks.push_back(
+        MakeTick(i + 1, 120.0 - 0.25 * i, 0.0, 5.0, std::numbers::pi, 1, SignalState::kRed));
   }
   EXPECT_TRUE(EvaluateTrace(trace).infractions.at("red_light").empty());
 }

@@ -1,15 +1,17 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
-#include <gtest/gtest.h>
+#include "loopbench/metrics/results_io.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
+
 #include "loopbench/common/error.h"
 #include "loopbench/metrics/criteria.h"
-#include "loopbench/metrics/results_io.h"
+
 #include "trace_builders.h"
 
 namespace loopbench::metrics {
@@ -77,17 +79,35 @@ void ExpectSameRecord(const RouteRecord& a, const RouteRecord& b) {
 TEST_F(ResultsIo, RecordJsonHasBench2DrivesKeysInOrder) {
   const std::string json = RecordToJson(Evaluated("RouteScenario_7_rep0", 3));
   std::size_t at = 0;
-  for (const char* key :
-       {"\"index\": 3", "\"route_id\": \"RouteScenario_7_rep0\"", "\"scenario_name\"",
-        "\"weather_id\"", "\"save_name\"", "\"status\": \"Failed\"", "\"num_infractions\": 13",
-        "\"infractions\"", "\"collisions_layout\": []", "\"collisions_pedestrian\"",
-        "\"collisions_vehicle\"", "\"red_light\"", "\"stop_infraction\"",
-        "\"outside_route_lanes\"", "\"min_speed_infractions\"",
-        "\"yield_emergency_vehicle_infractions\"", "\"scenario_timeouts\"", "\"route_dev\"",
-        "\"vehicle_blocked\"", "\"route_timeout\"", "\"scores\"", "\"score_route\": 74.0",
-        "\"score_penalty\": 0.6", "\"score_composed\": 44.4", "\"meta\"",
-        "\"route_length\": 100.0", "\"duration_game\": 15.0", "\"duration_system\": 12.345",
-        "\"town_name\": \"Town01\""}) {
+  for (const char* key : {"\"index\": 3",
+                          "\"route_id\": \"RouteScenario_7_rep0\"",
+                          "\"scenario_name\"",
+                          "\"weather_id\"",
+                          "\"save_name\"",
+                          "\"status\": \"Failed\"",
+                          "\"num_infractions\": 13",
+                          "\"infractions\"",
+                          "\"collisions_layout\": []",
+                          "\"collisions_pedestrian\"",
+                          "\"collisions_vehicle\"",
+                          "\"red_light\"",
+                          "\"stop_infraction\"",
+                          "\"outside_route_lanes\"",
+                          "\"min_speed_infractions\"",
+                          "\"yield_emergency_vehicle_infractions\"",
+                          "\"scenario_timeouts\"",
+                          "\"route_dev\"",
+                          "\"vehicle_blocked\"",
+                          "\"route_timeout\"",
+                          "\"scores\"",
+                          "\"score_route\": 74.0",
+                          "\"score_penalty\": 0.6",
+                          "\"score_composed\": 44.4",
+                          "\"meta\"",
+                          "\"route_length\": 100.0",
+                          "\"duration_game\": 15.0",
+                          "\"duration_system\": 12.345",
+                          "\"town_name\": \"Town01\""}) {
     const std::size_t found = json.find(key, at);
     ASSERT_NE(found, std::string::npos) << key << "\n" << json;
     at = found;
@@ -168,8 +188,8 @@ std::string ErrorOf(const fs::path& file) {
 }
 
 TEST_F(ResultsIo, RefusesAMissingField) {
-  const fs::path bad = BrokenFile(dir_, Evaluated("RouteScenario_7_rep0", 0),
-                                  "\"score_penalty\": 0.6,", "");
+  const fs::path bad =
+      BrokenFile(dir_, Evaluated("RouteScenario_7_rep0", 0), "\"score_penalty\": 0.6,", "");
   const std::string message = ErrorOf(bad);
   EXPECT_NE(message.find("bad.json"), std::string::npos) << message;
   EXPECT_NE(message.find("RouteScenario_7_rep0"), std::string::npos) << message;
@@ -188,8 +208,7 @@ TEST_F(ResultsIo, RefusesANaNScore) {
 
 TEST_F(ResultsIo, RefusesDuplicateRouteIds) {
   WriteCheckpoint(dir_ / "dup.json",
-                  {Evaluated("RouteScenario_7_rep0", 0), Evaluated("RouteScenario_7_rep0", 1)},
-                  2);
+                  {Evaluated("RouteScenario_7_rep0", 0), Evaluated("RouteScenario_7_rep0", 1)}, 2);
   const std::string message = ErrorOf(dir_ / "dup.json");
   EXPECT_NE(message.find("record 1 (RouteScenario_7_rep0)"), std::string::npos) << message;
   EXPECT_NE(message.find("route_id"), std::string::npos) << message;
@@ -227,7 +246,8 @@ TEST(Bench2DriveZoo, UniADBaseGivesThePublishedScores) {
 
 TEST(Bench2DriveZoo, EveryPublishedFileReads) {
   if (!fs::exists(kZoo)) GTEST_SKIP() << "no Bench2DriveZoo results at " << kZoo;
-  for (const char* name : {"UniAD-Base.json", "UniAD-Tiny.json", "VAD.json", "TCP-only-traj.json"}) {
+  for (const char* name :
+       {"UniAD-Base.json", "UniAD-Tiny.json", "VAD.json", "TCP-only-traj.json"}) {
     EXPECT_NO_THROW(ReadRecords(kZoo / name)) << name;
   }
 }

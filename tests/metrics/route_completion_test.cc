@@ -4,6 +4,7 @@
 
 #include "loopbench/common/error.h"
 #include "loopbench/metrics/criteria.h"
+
 #include "trace_builders.h"
 
 namespace loopbench::metrics {

@@ -8,8 +8,7 @@
 namespace loopbench::metrics {
 namespace {
 
-RouteRecord Record(const std::string& id, const std::string& status, double route,
-                   double penalty) {
+RouteRecord Record(const std::string& id, const std::string& status, double route, double penalty) {
   RouteRecord record;
   record.route_id = id;
   record.status = status;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "loopbench/metrics/criteria.h"
+
 #include "trace_builders.h"
 
 namespace loopbench::metrics {

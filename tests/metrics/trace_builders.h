@@ -37,8 +37,7 @@ inline TraceHeader StraightHeader(double length, std::vector<StopLine> stop_line
 
 /// A tick with the ego at (x, y), heading `heading`, moving at `speed` along its heading.
 inline TickRecord MakeTick(Tick tick, double x, double y, double speed, double heading = 0.0,
-                           std::size_t signal_count = 0,
-                           SignalState signal = SignalState::kGreen) {
+                           std::size_t signal_count = 0, SignalState signal = SignalState::kGreen) {
   TickRecord record;
   record.tick = tick;
   record.ego.pose.position = {x, y};

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "loopbench/render/bev.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -9,8 +11,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -48,9 +48,9 @@ struct Image {
   int height{0};
 
   Bgr At(int column, int row) const {
-    const std::size_t i =
-        (static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
-         static_cast<std::size_t>(column)) * 3;
+    const std::size_t i = (static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                           static_cast<std::size_t>(column)) *
+                          3;
     return {bytes[i], bytes[i + 1], bytes[i + 2]};
   }
 };
@@ -63,8 +63,7 @@ struct ColourBlob {
   double max_distance{0.0};  ///< px, from (expected_column, expected_row).
 };
 
-ColourBlob FindColour(const Image& image, Bgr colour, double expected_column,
-                      double expected_row) {
+ColourBlob FindColour(const Image& image, Bgr colour, double expected_column, double expected_row) {
   ColourBlob blob;
   for (int row = 0; row < image.height; ++row) {
     for (int column = 0; column < image.width; ++column) {
@@ -72,8 +71,8 @@ ColourBlob FindColour(const Image& image, Bgr colour, double expected_column,
       ++blob.count;
       blob.mean_column += column;
       blob.mean_row += row;
-      blob.max_distance = std::max(
-          blob.max_distance, std::hypot(column - expected_column, row - expected_row));
+      blob.max_distance =
+          std::max(blob.max_distance, std::hypot(column - expected_column, row - expected_row));
     }
   }
   if (blob.count > 0) {
@@ -199,7 +198,8 @@ TEST(Bev, StopLinesTakeTheirSignalColour) {
   frame.signals = {SignalState::kRed, SignalState::kGreen};
   const Image image = RenderWith(renderer, frame);
 
-  // Midpoints: (205.25, 189) -> (421, 444); (189, 194.75) -> (356, 421); (211, 205.25) -> (444, 379).
+  // Midpoints: (205.25, 189) -> (421, 444); (189, 194.75) -> (356, 421); (211, 205.25) -> (444,
+  // 379).
   EXPECT_EQ(image.At(421, 444), palette::kSignalRed);
   EXPECT_EQ(image.At(356, 421), palette::kSignalGreen);
   EXPECT_EQ(image.At(444, 379), palette::kSignalOff);

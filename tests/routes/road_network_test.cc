@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "loopbench/common/error.h"
+
 #include "test_util.h"
 
 namespace loopbench::routes {
@@ -102,7 +103,8 @@ TEST_F(TinyNetTest, NearestLaneGivesSLateralAndHeading) {
   EXPECT_NEAR(right->s, 70.0, 1e-9);
 
   // The sidewalk only when asked for.
-  const std::optional<LanePosition> walk = net_.NearestLane({{50.0, -5.0}, 0.0}, LaneType::kSidewalk);
+  const std::optional<LanePosition> walk =
+      net_.NearestLane({{50.0, -5.0}, 0.0}, LaneType::kSidewalk);
   ASSERT_TRUE(walk);
   EXPECT_EQ(walk->lane, net_.FindLane("ab_0"));
   EXPECT_FALSE(net_.NearestLane({{0.0, 0.0}, 0.0}, LaneType::kBike));
@@ -142,7 +144,8 @@ double BruteForceDistance(const RoadNetwork& net, Vec2 p, LaneType type) {
   for (const Lane& lane : net.lanes()) {
     if (lane.type != type) continue;
     for (size_t k = 1; k < lane.shape.size(); ++k) {
-      best = std::min(best, Distance(p, ProjectOntoSegment(p, lane.shape[k - 1], lane.shape[k]).point));
+      best = std::min(best,
+                      Distance(p, ProjectOntoSegment(p, lane.shape[k - 1], lane.shape[k]).point));
     }
   }
   return best;
@@ -176,7 +179,8 @@ TEST(RoadNetworkTown01Grid, NearestLaneAtKnownPoints) {
   EXPECT_NEAR(east->s, 89.0, 1e-6);
 
   // Sidewalks and crossings exist.
-  const std::optional<LanePosition> walk = net.NearestLane({{300.0, 191.0}, 0.0}, LaneType::kSidewalk);
+  const std::optional<LanePosition> walk =
+      net.NearestLane({{300.0, 191.0}, 0.0}, LaneType::kSidewalk);
   ASSERT_TRUE(walk);
   EXPECT_EQ(net.lanes()[static_cast<size_t>(walk->lane)].id, "c_e_0");
   EXPECT_TRUE(std::any_of(net.lanes().begin(), net.lanes().end(),
@@ -209,9 +213,8 @@ TEST(RoadNetworkTown01Grid, StopLinesOfTheSignalisedJunction) {
     }
   }
   // The northbound right lane s_c_1 stops at y = 189, across x = 203.5 .. 207.
-  const auto it = std::find_if(lines.begin(), lines.end(), [](const StopLine& line) {
-    return line.lane_id == "s_c_1";
-  });
+  const auto it = std::find_if(lines.begin(), lines.end(),
+                               [](const StopLine& line) { return line.lane_id == "s_c_1"; });
   ASSERT_NE(it, lines.end());
   EXPECT_NEAR(it->lane_heading, kHalfPi, 1e-9);
   EXPECT_NEAR(it->left.x, 203.5, 1e-9);
@@ -280,8 +283,8 @@ TEST(RoadNetworkErrors, RefusesANetNewerThanTheInstalledSumo) {
 }
 
 TEST(RoadNetworkErrors, MalformedXmlNamesFileAndLine) {
-  const std::filesystem::path file =
-      WriteTempFile("broken.net.xml", "<net version=\"1.9\">\n  <edge id=\"a\">\n    <lane id=\"a_0\"\n</net>\n");
+  const std::filesystem::path file = WriteTempFile(
+      "broken.net.xml", "<net version=\"1.9\">\n  <edge id=\"a\">\n    <lane id=\"a_0\"\n</net>\n");
   try {
     RoadNetwork::Load(file);
     FAIL() << "malformed XML was accepted";

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "loopbench/common/error.h"
+
 #include "test_util.h"
 
 namespace loopbench::routes {
@@ -91,12 +92,14 @@ TEST(RouteFile, ErrorsNameFileRouteAndReason) {
   };
   expect_error("<routes>\n<route id=\"7\" town=\"T\"><waypoint x=\"1\" y=\"oops\"/>\n",
                {"line 2", "malformed"});
-  expect_error("<routes>\n<route id=\"7\" town=\"T\">\n<waypoint x=\"1\" y=\"2\"/>\n"
-               "<waypoint x=\"1\" y=\"oops\"/></route></routes>",
-               {"route id=\"7\"", "keypoint 1", "line 4", "oops"});
-  expect_error("<routes><route id=\"8\" town=\"T\"><waypoints><position x=\"1\" y=\"2\"/>"
-               "</waypoints></route></routes>",
-               {"route id=\"8\"", "at least two"});
+  expect_error(
+      "<routes>\n<route id=\"7\" town=\"T\">\n<waypoint x=\"1\" y=\"2\"/>\n"
+      "<waypoint x=\"1\" y=\"oops\"/></route></routes>",
+      {"route id=\"7\"", "keypoint 1", "line 4", "oops"});
+  expect_error(
+      "<routes><route id=\"8\" town=\"T\"><waypoints><position x=\"1\" y=\"2\"/>"
+      "</waypoints></route></routes>",
+      {"route id=\"8\"", "at least two"});
   expect_error("<routes><route town=\"T\"/></routes>", {"route #0", "no id"});
   expect_error("<routes/>", {"no <route>"});
   expect_error("<other/>", {"no <routes>"});

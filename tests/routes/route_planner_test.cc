@@ -2,13 +2,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "loopbench/routes/route_planner.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 
+#include <gtest/gtest.h>
+
 #include "loopbench/common/error.h"
 #include "loopbench/routes/route_file.h"
+
 #include "test_util.h"
 
 namespace loopbench::routes {
@@ -156,7 +157,8 @@ void ExpectRoutesPlan(const std::string& net_name, const std::string& route_name
     for (const Vec2 p : spec.keypoints) keypoints.push_back(CarlaToNet(p, net.net_offset()));
     const DenseRoute route = PlanRoute(net, keypoints, route_file.string());
     for (size_t i = 0; i < keypoints.size(); ++i) {
-      EXPECT_LT(DistanceToRoute(route, keypoints[i]), 2.0) << "route " << spec.id << " keypoint " << i;
+      EXPECT_LT(DistanceToRoute(route, keypoints[i]), 2.0)
+          << "route " << spec.id << " keypoint " << i;
     }
     ++planned;
   }
@@ -182,11 +184,13 @@ TEST(RoutePlanner, Bench2DriveRoutesOnCarlaTown01) {
     const DenseRoute route = PlanRoute(net, keypoints, route_file.string());
     ASSERT_GT(route.points.size(), 10u) << spec.id;
     for (size_t i = 0; i < keypoints.size(); ++i) {
-      EXPECT_LT(DistanceToRoute(route, keypoints[i]), 2.0) << "route " << spec.id << " keypoint " << i;
+      EXPECT_LT(DistanceToRoute(route, keypoints[i]), 2.0)
+          << "route " << spec.id << " keypoint " << i;
     }
     // No detours: the route is at most a little longer than the keypoint polyline.
     double polyline = 0.0;
-    for (size_t i = 1; i < keypoints.size(); ++i) polyline += Distance(keypoints[i - 1], keypoints[i]);
+    for (size_t i = 1; i < keypoints.size(); ++i)
+      polyline += Distance(keypoints[i - 1], keypoints[i]);
     EXPECT_LT(route.Length(), polyline * 1.3 + 10.0) << spec.id;
     std::printf("route %s: %zu keypoints, %.1f m dense\n", spec.id.c_str(), keypoints.size(),
                 route.Length());
@@ -216,7 +220,9 @@ TEST(RoutePlanner, DefaultRoutesOfTown01Grid) {
   const std::vector<DefaultRoute> routes = {
       {"signalised right", {205.25, 40.0}, {360.0, 194.75}, {kLaneFollow, kRight, kLaneFollow}},
       {"signalised left", {201.75, 40.0}, {40.0, 201.75}, {kLaneFollow, kLeft, kLaneFollow}},
-      {"signalised straight", {205.25, 40.0}, {205.25, 360.0},
+      {"signalised straight",
+       {205.25, 40.0},
+       {205.25, 360.0},
        {kLaneFollow, kStraight, kLaneFollow}},
       {"priority left", {60.0, -1.75}, {201.75, 150.0}, {kLaneFollow, kLeft, kLaneFollow}},
       {"priority right", {194.75, 150.0}, {60.0, 5.25}, {kLaneFollow, kRight, kLaneFollow}},

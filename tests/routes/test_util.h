@@ -3,11 +3,11 @@
 // Helpers shared by the routes tests.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -35,10 +35,10 @@ inline std::filesystem::path WriteTempFile(const std::string& name, const std::s
 }  // namespace loopbench::routes::testing
 
 /// Skips the test when a file of the shared data folder is absent.
-#define LOOPBENCH_REQUIRE_DATA(path)                                                       \
-  do {                                                                                     \
-    if (!std::filesystem::exists(path)) {                                                  \
-      GTEST_SKIP() << "shared data not found: " << (path).string()                         \
+#define LOOPBENCH_REQUIRE_DATA(path)                                                         \
+  do {                                                                                       \
+    if (!std::filesystem::exists(path)) {                                                    \
+      GTEST_SKIP() << "shared data not found: " << (path).string()                           \
                    << " (set LOOPBENCH_SHARED_DATA to the folder of third-party test data)"; \
-    }                                                                                      \
+    }                                                                                        \
   } while (false)

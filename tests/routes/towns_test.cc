@@ -8,6 +8,7 @@
 
 #include "loopbench/common/error.h"
 #include "loopbench/routes/road_network.h"
+
 #include "test_util.h"
 
 namespace loopbench::routes {
@@ -37,7 +38,8 @@ TEST(Towns, AFileIsReturnedAsItIs) {
 }
 
 TEST(Towns, EnvironmentFolderComesFirst) {
-  const std::filesystem::path folder = testing::WriteTempFile("town01_grid.net.xml", "<net/>").parent_path();
+  const std::filesystem::path folder =
+      testing::WriteTempFile("town01_grid.net.xml", "<net/>").parent_path();
   ::setenv("LOOPBENCH_TOWNS_DIR", folder.c_str(), 1);
   EXPECT_EQ(ResolveTown("town01_grid"), folder / "town01_grid.net.xml");
   ::unsetenv("LOOPBENCH_TOWNS_DIR");

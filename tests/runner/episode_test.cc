@@ -2,13 +2,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // End-to-end episodes with real SUMO (libsumo), the real ego model and Box2D contacts on the
 // first built-in town.
+#include "loopbench/runner/episode.h"
+
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "loopbench/agents/planner.h"
-#include "loopbench/runner/episode.h"
 #include "loopbench/scenarios/suite.h"
 
 namespace loopbench::runner {
@@ -19,7 +20,8 @@ std::vector<PreparedEpisode> PrepareOneRoute(const std::string& name, const std:
                                              int background_vehicles) {
   const auto file = std::filesystem::temp_directory_path() / ("loopbench_" + name + ".yaml");
   std::ofstream(file) << "name: " << name << "\ntown: town01_grid\nseed: 11\nbackground_vehicles: "
-                      << background_vehicles << "\nroutes:\n" << route_yaml;
+                      << background_vehicles << "\nroutes:\n"
+                      << route_yaml;
   return PrepareSuite(scenarios::LoadSuite(file));
 }
 
@@ -39,7 +41,8 @@ TEST(Episode, ExpertDrivesAShortRouteToItsEndAt20Hz) {
   for (size_t i = 0; i < outcome.trace.ticks.size(); ++i) {
     ASSERT_EQ(outcome.trace.ticks[i].tick, static_cast<Tick>(i + 1));
   }
-  EXPECT_DOUBLE_EQ(outcome.record.duration_game, 0.05 * static_cast<double>(outcome.trace.ticks.size()));
+  EXPECT_DOUBLE_EQ(outcome.record.duration_game,
+                   0.05 * static_cast<double>(outcome.trace.ticks.size()));
   // The ego ends near the last route point, having driven the route rather than jumped.
   const Vec2 end = episodes[0].header.route.points.back().pose.position;
   EXPECT_LT(Distance(outcome.trace.ticks.back().ego.pose.position, end), 10.0);
@@ -72,11 +75,11 @@ TEST(Episode, ScriptedVehicleDrivenIntoTheEgoIsOneVehicleCollision) {
 }
 
 TEST(Episode, ExpertFollowsASlowCarWithoutTouchingIt) {
-  const auto episodes = PrepareOneRoute(
-      "follow",
-      "  - id: follow\n    keypoints: [[20, 197], [380, 197]]\n    actors:\n"
-      "      - {kind: vehicle, pose: [0, 0, 0], speed: 4}\n",
-      0);
+  const auto episodes =
+      PrepareOneRoute("follow",
+                      "  - id: follow\n    keypoints: [[20, 197], [380, 197]]\n    actors:\n"
+                      "      - {kind: vehicle, pose: [0, 0, 0], speed: 4}\n",
+                      0);
   PreparedEpisode episode = episodes[0];
   // A car 30 m ahead in the ego's lane, driving the same way at 4 m/s from the start.
   const auto& points = episode.header.route.points;
@@ -94,7 +97,8 @@ TEST(Episode, ExpertFollowsASlowCarWithoutTouchingIt) {
 }
 
 TEST(Episode, ExpertDrivesTheDefaultSuiteWithoutInfractions) {
-  const auto episodes = PrepareSuite(scenarios::LoadSuite(scenarios::ResolveSuite(scenarios::kDefaultSuite)));
+  const auto episodes =
+      PrepareSuite(scenarios::LoadSuite(scenarios::ResolveSuite(scenarios::kDefaultSuite)));
   ASSERT_EQ(episodes.size(), 5u);
   auto expert = agents::MakePlanner("expert");
   for (const auto& episode : episodes) {

@@ -1,6 +1,8 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
 // Whole suite runs: the results folder, determinism, and protection of an earlier run.
+#include "loopbench/runner/suite_runner.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,7 +11,6 @@
 
 #include "loopbench/common/error.h"
 #include "loopbench/metrics/results_io.h"
-#include "loopbench/runner/suite_runner.h"
 
 namespace loopbench::runner {
 namespace {
@@ -25,7 +26,8 @@ class SuiteRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("loopbench_suite_run_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("loopbench_suite_run_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     std::ofstream(dir_ / "suite.yaml")

@@ -1,12 +1,13 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
+#include "loopbench/scenarios/suite.h"
+
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "loopbench/common/error.h"
-#include "loopbench/scenarios/suite.h"
 
 namespace loopbench::scenarios {
 namespace {
@@ -15,7 +16,8 @@ class SuiteFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("loopbench_suite_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("loopbench_suite_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir_);
     std::ofstream(dir_ / "tiny.net.xml") << "<net/>";  // only its existence matters here
   }
@@ -93,13 +95,15 @@ TEST_F(SuiteFileTest, BadValuesAreNamed) {
   EXPECT_NE(ErrorOf("name: t\ntown: tiny.net.xml\nroutes:\n  - id: a\n    keypoints: [[0, 0]]\n")
                 .find("at least two keypoints"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("name: t\ntown: tiny.net.xml\nroutes:\n  - id: a\n    keypoints: [[0, x], [1, 1]]\n")
-                .find("must be a number"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf("name: t\ntown: tiny.net.xml\nroutes:\n  - id: a\n    keypoints: [[0, 0], [1, 1]]\n"
-                    "  - id: a\n    keypoints: [[0, 0], [1, 1]]\n")
-                .find("duplicate route id 'a'"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("name: t\ntown: tiny.net.xml\nroutes:\n  - id: a\n    keypoints: [[0, x], [1, 1]]\n")
+          .find("must be a number"),
+      std::string::npos);
+  EXPECT_NE(
+      ErrorOf("name: t\ntown: tiny.net.xml\nroutes:\n  - id: a\n    keypoints: [[0, 0], [1, 1]]\n"
+              "  - id: a\n    keypoints: [[0, 0], [1, 1]]\n")
+          .find("duplicate route id 'a'"),
+      std::string::npos);
   EXPECT_NE(ErrorOf("name: t\ntown: tiny.net.xml\nroutes:\n  - keypoints: [[0, 0], [1, 1]]\n")
                 .find("missing the key 'id'"),
             std::string::npos);

@@ -10,9 +10,12 @@ namespace {
 // Far from the origin of the net, as in a large town: re-centring keeps Box2D's floats exact.
 constexpr Vec2 kOrigin{52000.0, -31000.0};
 
-Footprint Ego(double x) { return Footprint{ActorId{}, ActorKind::kVehicle, {{kOrigin.x + x, kOrigin.y}, 0.0}, 4.89, 2.12}; }
+Footprint Ego(double x) {
+  return Footprint{ActorId{}, ActorKind::kVehicle, {{kOrigin.x + x, kOrigin.y}, 0.0}, 4.89, 2.12};
+}
 Footprint Car(std::uint32_t id, double x, double y = 0.0) {
-  return Footprint{ActorId{id}, ActorKind::kVehicle, {{kOrigin.x + x, kOrigin.y + y}, 0.0}, 4.5, 1.9};
+  return Footprint{
+      ActorId{id}, ActorKind::kVehicle, {{kOrigin.x + x, kOrigin.y + y}, 0.0}, 4.5, 1.9};
 }
 
 TEST(ContactDetectorTest, ReportsAnOverlapOnceUntilItEnds) {
@@ -31,8 +34,8 @@ TEST(ContactDetectorTest, ReportsAnOverlapOnceUntilItEnds) {
 TEST(ContactDetectorTest, SortsByIdAndIgnoresActorPairs) {
   ContactDetector detector(kOrigin);
   // Actors 7 and 2 overlap the ego; 5 and 9 overlap only each other.
-  const std::vector<ActorId> begun = detector.Update(
-      Ego(0.0), {Car(7, 4.0), Car(2, -4.0), Car(5, 30.0), Car(9, 31.0)});
+  const std::vector<ActorId> begun =
+      detector.Update(Ego(0.0), {Car(7, 4.0), Car(2, -4.0), Car(5, 30.0), Car(9, 31.0)});
   EXPECT_EQ(begun, (std::vector<ActorId>{ActorId{2}, ActorId{7}}));
 }
 

@@ -77,7 +77,8 @@ TEST(EgoModelTest, AccelerationIncludesCentripetal) {
 
 TEST(EgoModelTest, PositiveSteerTurnsRight) {
   EgoModel model(EgoModelParams{}, Pose2{}, 5.0);
-  for (int i = 0; i < 20; ++i) model.Step(VehicleControl{.steer = 0.5, .throttle = 0.3}, kTickSeconds);
+  for (int i = 0; i < 20; ++i)
+    model.Step(VehicleControl{.steer = 0.5, .throttle = 0.3}, kTickSeconds);
   const EgoState& state = model.state();
   EXPECT_LT(state.steer_angle, 0.0);
   EXPECT_LT(state.yaw_rate, 0.0);

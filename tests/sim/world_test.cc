@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "loopbench/sim/world.h"
 
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -12,9 +12,7 @@
 
 // Under LeakSanitizer: SUMO's XML parser (xerces, with ICU) keeps allocations past
 // Simulation::close(). They are SUMO's, not ours.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libxerces-c\nleak:libicuuc\n";
-}
+extern "C" const char* __lsan_default_suppressions() { return "leak:libxerces-c\nleak:libicuuc\n"; }
 
 namespace loopbench::sim {
 namespace {

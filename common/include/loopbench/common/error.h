@@ -29,5 +29,6 @@ namespace internal {
 }  // namespace loopbench
 
 /// Checks an internal invariant (our bug if it fails); always on, aborts with the location.
-#define LOOPBENCH_DEMAND(condition) \
-  ((condition) ? static_cast<void>(0) : ::loopbench::internal::AssertionFailed(#condition, __FILE__, __LINE__))
+#define LOOPBENCH_DEMAND(condition)   \
+  ((condition) ? static_cast<void>(0) \
+               : ::loopbench::internal::AssertionFailed(#condition, __FILE__, __LINE__))

@@ -25,10 +25,10 @@ std::string_view ToString(RoadOption option);
 
 /// One point of a route densified to about 1 m, as CARLA's GlobalRoutePlanner traces it.
 struct RoutePoint {
-  Pose2 pose;                                 ///< On the lane centre line, heading along the lane.
+  Pose2 pose;  ///< On the lane centre line, heading along the lane.
   RoadOption option{RoadOption::kLaneFollow};
   bool in_junction{false};
-  double speed_limit{13.89};                  ///< m/s, of the lane the point is on.
+  double speed_limit{13.89};  ///< m/s, of the lane the point is on.
 };
 
 /// A planned route: the dense points in driving order. Immutable once planned.

@@ -31,10 +31,10 @@ struct EgoState {
 struct ActorView {
   ActorId id;
   ActorKind kind{ActorKind::kVehicle};
-  Pose2 pose;          ///< Centre of the footprint.
-  Vec2 velocity;       ///< m/s.
-  double length{4.5};  ///< m, along the heading.
-  double width{1.9};   ///< m.
+  Pose2 pose;              ///< Centre of the footprint.
+  Vec2 velocity;           ///< m/s.
+  double length{4.5};      ///< m, along the heading.
+  double width{1.9};       ///< m.
   bool background{false};  ///< Driven by SUMO's background traffic (Bench2Drive's 'background').
 };
 
@@ -43,11 +43,11 @@ enum class SignalState : std::uint8_t { kOff, kRed, kYellow, kGreen };
 
 /// A stop line of a signalised approach: where the ego must stop when the signal is red.
 struct StopLine {
-  std::string signal_id;  ///< Traffic-light (SUMO tls) id.
-  int link_index{0};      ///< Index into the signal's state string.
-  std::string lane_id;    ///< The approaching lane.
-  Vec2 left;              ///< Stop-line end on the lane's left edge, world frame.
-  Vec2 right;             ///< Stop-line end on the lane's right edge.
+  std::string signal_id;     ///< Traffic-light (SUMO tls) id.
+  int link_index{0};         ///< Index into the signal's state string.
+  std::string lane_id;       ///< The approaching lane.
+  Vec2 left;                 ///< Stop-line end on the lane's left edge, world frame.
+  Vec2 right;                ///< Stop-line end on the lane's right edge.
   double lane_heading{0.0};  ///< rad, direction of travel at the line.
 };
 

@@ -16,13 +16,13 @@ struct CriteriaParams {
   double route_completion_threshold{99.0};  ///< % above which the route can complete.
   double route_end_distance{10.0};          ///< m from the last point to complete.
   int route_completion_window{2};
-  double blocked_speed{0.1};                ///< m/s.
-  double blocked_time{60.0};                ///< s.
-  Tick max_ticks{4000};                     ///< Bench2Drive's tick limit.
-  double deviation_distance{30.0};          ///< m.
-  double collision_min_ego_speed{0.1};      ///< m/s.
-  double collision_same_actor_time{5.0};    ///< s.
-  double collision_radius{5.0};             ///< m.
+  double blocked_speed{0.1};              ///< m/s.
+  double blocked_time{60.0};              ///< s.
+  Tick max_ticks{4000};                   ///< Bench2Drive's tick limit.
+  double deviation_distance{30.0};        ///< m.
+  double collision_min_ego_speed{0.1};    ///< m/s.
+  double collision_same_actor_time{5.0};  ///< s.
+  double collision_radius{5.0};           ///< m.
   double penalty_pedestrian{0.5};
   double penalty_vehicle{0.6};
   double penalty_layout{0.65};

@@ -10,14 +10,16 @@ namespace loopbench::metrics {
 
 /// Bench2Drive's infraction keys, in the order its statistics manager writes them.
 inline constexpr const char* kInfractionKeys[] = {
-    "collisions_layout",   "collisions_pedestrian", "collisions_vehicle",
-    "outside_route_lanes", "red_light",             "route_dev",
-    "route_timeout",       "stop_infraction",       "vehicle_blocked",
-    "yield_emergency_vehicle_infractions", "scenario_timeouts", "min_speed_infractions"};
+    "collisions_layout",  "collisions_pedestrian",
+    "collisions_vehicle", "outside_route_lanes",
+    "red_light",          "route_dev",
+    "route_timeout",      "stop_infraction",
+    "vehicle_blocked",    "yield_emergency_vehicle_infractions",
+    "scenario_timeouts",  "min_speed_infractions"};
 
 /// One route's result, as Bench2Drive's checkpoint record holds it.
 struct RouteRecord {
-  std::string route_id;        ///< e.g. "RouteScenario_1711_rep0".
+  std::string route_id;  ///< e.g. "RouteScenario_1711_rep0".
   int index{0};
   std::string status;          ///< "Completed", "Perfect", "Failed - Agent got blocked", ...
   double score_route{0.0};     ///< Route completion, 0-100.
@@ -40,8 +42,8 @@ struct SuiteSummary {
   double success_rate{0.0};   ///< Fraction of successes over `route_count`.
   double mean_route_completion{0.0};
   double mean_infraction_score{0.0};
-  int route_count{0};          ///< The suite's route count (the denominator).
-  int evaluated{0};            ///< Records present.
+  int route_count{0};  ///< The suite's route count (the denominator).
+  int evaluated{0};    ///< Records present.
 };
 
 /// True when the record counts as a success in Bench2Drive's SR.

@@ -23,14 +23,14 @@ struct BevParams {
 
 /// What one bird's-eye frame shows, in the world frame (metres, radians).
 struct BevFrame {
-  Vec2 centre;                        ///< World point drawn at pixel (width / 2, height / 2).
-  EgoState ego;                       ///< Drawn as a green rectangle with a heading tick.
-  std::vector<ActorView> actors;      ///< Vehicles orange, pedestrians magenta, static yellow.
-  std::vector<StopLine> stop_lines;   ///< Coloured by the matching entry of `signals`.
+  Vec2 centre;                       ///< World point drawn at pixel (width / 2, height / 2).
+  EgoState ego;                      ///< Drawn as a green rectangle with a heading tick.
+  std::vector<ActorView> actors;     ///< Vehicles orange, pedestrians magenta, static yellow.
+  std::vector<StopLine> stop_lines;  ///< Coloured by the matching entry of `signals`.
   /// signals[i] is the state of stop_lines[i]; missing entries count as SignalState::kOff.
   std::vector<SignalState> signals;
-  const DenseRoute* route{nullptr};   ///< Drawn as a thin blue polyline when not null.
-  std::vector<Vec2> ego_trail;        ///< Past ego positions, drawn as a thin cyan polyline.
+  const DenseRoute* route{nullptr};  ///< Drawn as a thin blue polyline when not null.
+  std::vector<Vec2> ego_trail;       ///< Past ego positions, drawn as a thin cyan polyline.
 };
 
 /// A colour as the renderer writes it: one byte each of blue, green, red.
@@ -56,11 +56,11 @@ inline constexpr Bgr kSignalRed{0, 0, 255};
 inline constexpr Bgr kSignalYellow{0, 255, 255};
 inline constexpr Bgr kSignalGreen{0, 255, 0};
 inline constexpr Bgr kSignalOff{220, 220, 220};
-inline constexpr Bgr kVehicle{0, 140, 255};        ///< Orange.
-inline constexpr Bgr kPedestrian{255, 0, 255};     ///< Magenta.
-inline constexpr Bgr kStatic{40, 210, 230};        ///< Yellow.
-inline constexpr Bgr kEgo{60, 200, 40};            ///< Green.
-inline constexpr Bgr kEgoHeading{255, 255, 255};   ///< The ego's heading tick.
+inline constexpr Bgr kVehicle{0, 140, 255};       ///< Orange.
+inline constexpr Bgr kPedestrian{255, 0, 255};    ///< Magenta.
+inline constexpr Bgr kStatic{40, 210, 230};       ///< Yellow.
+inline constexpr Bgr kEgo{60, 200, 40};           ///< Green.
+inline constexpr Bgr kEgoHeading{255, 255, 255};  ///< The ego's heading tick.
 }  // namespace palette
 
 /// Draws top-down, north-up images of a road network with the ego, actors, stop lines, route

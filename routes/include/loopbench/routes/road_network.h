@@ -18,37 +18,37 @@ enum class LaneType : std::uint8_t { kDriving, kSidewalk, kBike, kParking, kShou
 
 /// One lane of a SUMO network, in the world frame (the net's own coordinates).
 struct Lane {
-  std::string id;            ///< SUMO lane id, e.g. "e3_1".
-  std::string edge_id;       ///< SUMO edge id.
-  int index{0};              ///< 0 is the rightmost lane of its edge.
+  std::string id;       ///< SUMO lane id, e.g. "e3_1".
+  std::string edge_id;  ///< SUMO edge id.
+  int index{0};         ///< 0 is the rightmost lane of its edge.
   LaneType type{LaneType::kDriving};
-  bool internal{false};      ///< Inside a junction (SUMO internal edge, id starts with ':').
-  std::vector<Vec2> shape;   ///< Centre line, in driving direction, at least two points.
-  double width{3.2};         ///< m.
-  double speed_limit{13.89}; ///< m/s.
-  double length{0.0};        ///< m, along the shape.
-  bool crossing{false};      ///< A pedestrian crossing (SUMO function="crossing"); type kOther.
-  bool walking_area{false};  ///< A walking area polygon (function="walkingarea"); type kOther.
+  bool internal{false};       ///< Inside a junction (SUMO internal edge, id starts with ':').
+  std::vector<Vec2> shape;    ///< Centre line, in driving direction, at least two points.
+  double width{3.2};          ///< m.
+  double speed_limit{13.89};  ///< m/s.
+  double length{0.0};         ///< m, along the shape.
+  bool crossing{false};       ///< A pedestrian crossing (SUMO function="crossing"); type kOther.
+  bool walking_area{false};   ///< A walking area polygon (function="walkingarea"); type kOther.
 };
 
 /// A directed lane-to-lane connection (through a junction, via an internal lane when present).
 struct Connection {
-  int from_lane{-1};             ///< Index into RoadNetwork::lanes().
+  int from_lane{-1};  ///< Index into RoadNetwork::lanes().
   int to_lane{-1};
-  int via_lane{-1};              ///< Internal lane through the junction, -1 when none.
-  char direction{'s'};           ///< SUMO dir: s, l, r, t (turn), L, R (partial).
-  std::string signal_id;         ///< Controlling traffic light, empty when none.
+  int via_lane{-1};       ///< Internal lane through the junction, -1 when none.
+  char direction{'s'};    ///< SUMO dir: s, l, r, t (turn), L, R (partial).
+  std::string signal_id;  ///< Controlling traffic light, empty when none.
   int link_index{-1};
 };
 
 /// Where a point lies relative to a lane.
 struct LanePosition {
-  int lane{-1};                 ///< Index into RoadNetwork::lanes().
-  double s{0.0};                ///< m along the lane from its start.
-  double lateral{0.0};          ///< m, positive to the left of the centre line.
-  double distance{0.0};         ///< m, |lateral| clamped at the lane ends (point-to-polyline).
+  int lane{-1};                    ///< Index into RoadNetwork::lanes().
+  double s{0.0};                   ///< m along the lane from its start.
+  double lateral{0.0};             ///< m, positive to the left of the centre line.
+  double distance{0.0};            ///< m, |lateral| clamped at the lane ends (point-to-polyline).
   double heading_difference{0.0};  ///< rad, query heading minus lane heading, wrapped.
-  Pose2 projection;             ///< Closest centre-line point and lane heading there.
+  Pose2 projection;                ///< Closest centre-line point and lane heading there.
 };
 
 /// A SUMO road network: lanes, connections and signals. Immutable after Load.

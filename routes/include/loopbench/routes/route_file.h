@@ -14,9 +14,9 @@ namespace loopbench::routes {
 struct RouteSpec {
   std::string id;
   std::string town;
-  std::string scenario_type;        ///< First <scenario type=...>, empty when none.
-  std::vector<Vec2> keypoints;      ///< In the file's frame (CARLA's for Bench2Drive/DOS files).
-  bool carla_frame{false};          ///< True when keypoints are CARLA coordinates (y flipped).
+  std::string scenario_type;    ///< First <scenario type=...>, empty when none.
+  std::vector<Vec2> keypoints;  ///< In the file's frame (CARLA's for Bench2Drive/DOS files).
+  bool carla_frame{false};      ///< True when keypoints are CARLA coordinates (y flipped).
 };
 
 /// Reads a route file in any of three formats, told apart by their elements (never by line

@@ -15,9 +15,9 @@ struct RunOptions {
   std::string suite{"town01_default"};  ///< Built-in suite name or suite file.
   std::string agent{"expert"};          ///< Built-in planner name.
   std::filesystem::path out_dir{"results/latest"};
-  bool overwrite{false};                ///< Replace an existing run in out_dir.
-  bool bev{false};                      ///< Write routes/<id>_bev.png: the route, the ego's
-                                        ///< trail and the last tick, seen from above.
+  bool overwrite{false};  ///< Replace an existing run in out_dir.
+  bool bev{false};        ///< Write routes/<id>_bev.png: the route, the ego's
+                          ///< trail and the last tick, seen from above.
 };
 
 struct RunSummary {

@@ -16,24 +16,24 @@ namespace loopbench::scenarios {
 /// `trigger_distance` of that pose, drives straight along its heading at constant `speed`.
 struct ScriptedActorSpec {
   ActorKind kind{ActorKind::kVehicle};
-  Pose2 pose;                   ///< Spawn pose, net frame; heading in radians.
-  double length{4.5};           ///< m.
-  double width{1.9};            ///< m.
-  double speed{0.0};            ///< m/s once triggered.
-  double trigger_distance{0.0}; ///< m; 0 starts at tick 0.
+  Pose2 pose;                    ///< Spawn pose, net frame; heading in radians.
+  double length{4.5};            ///< m.
+  double width{1.9};             ///< m.
+  double speed{0.0};             ///< m/s once triggered.
+  double trigger_distance{0.0};  ///< m; 0 starts at tick 0.
 };
 
 /// One episode of a suite: a route on a town, its actors and seeds. Immutable.
 struct EpisodeSpec {
   std::string route_id;
-  int index{0};                          ///< Position in the suite, from 0.
-  std::filesystem::path town;            ///< The .net.xml.
+  int index{0};                ///< Position in the suite, from 0.
+  std::filesystem::path town;  ///< The .net.xml.
   std::string town_name;
-  std::vector<Vec2> keypoints;           ///< Net frame.
+  std::vector<Vec2> keypoints;  ///< Net frame.
   std::vector<ScriptedActorSpec> actors;
   int background_vehicles{0};
-  std::uint64_t seed{0};                 ///< Derived from the suite seed and the route id.
-  std::string source;                    ///< "file:line" of the route, for messages.
+  std::uint64_t seed{0};  ///< Derived from the suite seed and the route id.
+  std::string source;     ///< "file:line" of the route, for messages.
 };
 
 /// A suite: the list of episodes a run evaluates. Immutable after loading.

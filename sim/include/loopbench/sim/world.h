@@ -17,13 +17,13 @@ namespace loopbench::sim {
 
 /// Everything a World needs to start; fixed for its lifetime.
 struct WorldParams {
-  std::filesystem::path net_file;   ///< SUMO .net.xml; the world frame is its frame.
-  std::uint64_t seed{0};            ///< Traffic seed (SUMO --seed and spawn choices).
-  Pose2 ego_start;                  ///< Ego box centre at tick 0.
-  double ego_start_speed{0.0};      ///< m/s.
+  std::filesystem::path net_file;  ///< SUMO .net.xml; the world frame is its frame.
+  std::uint64_t seed{0};           ///< Traffic seed (SUMO --seed and spawn choices).
+  Pose2 ego_start;                 ///< Ego box centre at tick 0.
+  double ego_start_speed{0.0};     ///< m/s.
   EgoModelParams ego;
-  int background_vehicles{0};       ///< SUMO vehicles kept alive on the net.
-  double background_radius{0.0};    ///< m; > 0 spawns background only within it of ego_start.
+  int background_vehicles{0};     ///< SUMO vehicles kept alive on the net.
+  double background_radius{0.0};  ///< m; > 0 spawns background only within it of ego_start.
 };
 
 /// A scripted actor the scenario drives pose by pose (it is mirrored into SUMO each tick).
