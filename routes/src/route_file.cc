@@ -19,7 +19,9 @@ std::string RoutePlace(const XmlInput& input, const pugi::xml_node& route, int r
   if (const pugi::xml_attribute id = route.attribute("id")) {
     place += "id=\"" + std::string(id.value()) + "\"";
   } else {
-    place += "#" + std::to_string(route_index);
+    // Appended piecewise: GCC 12 at -O3 warns falsely (-Wrestrict) on "#" + std::to_string().
+    place += '#';
+    place += std::to_string(route_index);
   }
   return place + " (line " + std::to_string(input.LineOf(route.offset_debug())) + ")";
 }
