@@ -14,127 +14,38 @@
 #include "loopbench/common/random.h"
 #include "loopbench/common/trace.h"
 #include "loopbench/metrics/criteria.h"
-#include "loopbench/routes/road_network.h"
-#include "loopbench/routes/route_planner.h"
-#include "loopbench/routes/towns.h"
+#include "loopbench/runner/closed_loop.h"
+#include "loopbench/scenarios/suite.h"
 #include "loopbench/sim/ego_model.h"
 #include "loopbench/sim/world.h"
 
 namespace loopbench {
 namespace {
 
-constexpr std::uint64_t kSuiteSeed = 2026;  // town01_default's seed.
-constexpr int kBackgroundVehicles = 30;
-
-/// The first route of the default suite (signal_straight_east), planned once.
-struct RouteSetup {
-  std::filesystem::path town;
-  TraceHeader header;
-  std::vector<RoutePoint> global_plan;
-};
-
-const RouteSetup& Route() {
-  static const RouteSetup setup = [] {
-    RouteSetup built;
-    built.town = routes::ResolveTown("town01_grid");
-    const routes::RoadNetwork network = routes::RoadNetwork::Load(built.town);
-    built.header.route_id = "signal_straight_east";
-    built.header.route = routes::PlanRoute(network, {{20, 197}, {380, 197}}, "bench");
-    built.header.stop_lines = routes::StopLinesOnRoute(network, built.header.route);
-    built.global_plan = agents::DownsampleRoute(built.header.route);
-    return built;
+/// The first route of the default suite (signal_straight_east), prepared as the runner does.
+const runner::PreparedEpisode& Route() {
+  static const runner::PreparedEpisode episode = [] {
+    const auto suite = scenarios::LoadSuite(scenarios::ResolveSuite(scenarios::kDefaultSuite));
+    return runner::PrepareSuite(suite).front();
   }();
-  return setup;
+  return episode;
 }
 
-sim::WorldParams MakeWorldParams(const RouteSetup& route) {
+sim::WorldParams MakeWorldParams(const runner::PreparedEpisode& episode) {
   sim::WorldParams params;
-  params.net_file = route.town;
-  params.seed = MixSeed(kSuiteSeed, "traffic");
-  params.ego_start = route.header.route.points.front().pose;
-  params.background_vehicles = kBackgroundVehicles;
+  params.net_file = episode.spec.town;
+  params.seed = MixSeed(episode.spec.seed, "traffic");
+  params.ego_start = episode.header.route.points.front().pose;
+  params.background_vehicles = episode.spec.background_vehicles;
   return params;
 }
 
-/// One episode of the runner's loop (runner/src/episode.cc): observe, plan, step, record,
-/// evaluate. Holds the one World of the process while it lives.
-class Episode {
- public:
-  explicit Episode(const RouteSetup& route)
-      : route_(route),
-        planner_(agents::MakePlanner("expert")),
-        navigator_(route.global_plan),
-        evaluator_(route.header),
-        world_(MakeWorldParams(route)) {
-    planner_->Reset(MixSeed(kSuiteSeed, "agent"));
-  }
-
-  void ReadSignals() {
-    signals_.clear();
-    for (const StopLine& line : route_.header.stop_lines) {
-      signals_.push_back(world_.Signal(line.signal_id, line.link_index));
-    }
-  }
-
-  agents::Observation Observe() {
-    agents::Observation observation;
-    observation.tick = world_.tick();
-    observation.time = TickToSeconds(world_.tick());
-    observation.ego = world_.ego();
-    const RoutePoint& target = navigator_.Update(observation.ego.pose.position);
-    observation.target_point = target.pose.position;
-    observation.command = target.option;
-    observation.global_plan = &route_.global_plan;
-    // The expert is privileged: it reads the dense route, the actors and the lights.
-    observation.dense_route = &route_.header.route;
-    observation.actors = &world_.actors();
-    observation.stop_lines = &route_.header.stop_lines;
-    observation.signals = &signals_;
-    return observation;
-  }
-
-  TickRecord Record() const {
-    TickRecord record;
-    record.tick = world_.tick();
-    record.ego = world_.ego();
-    record.contacts = world_.new_contacts();
-    record.signals = signals_;
-    double speed_sum = 0.0;
-    for (const ActorView& actor : world_.actors()) {
-      if (!actor.background || actor.kind != ActorKind::kVehicle) continue;
-      ++record.background_vehicle_count;
-      speed_sum += Norm(actor.velocity);
-    }
-    if (record.background_vehicle_count > 0) {
-      record.background_mean_speed = speed_sum / record.background_vehicle_count;
-    }
-    return record;
-  }
-
-  /// One tick of the whole loop; false once the criteria end the route.
-  bool Tick(TickRecord* record_out = nullptr) {
-    ReadSignals();
-    const VehicleControl control = planner_->Step(Observe());
-    ValidateControl(control);
-    world_.Step(control);
-    ReadSignals();
-    TickRecord record = Record();
-    const bool going = evaluator_.Update(record) == metrics::EndReason::kNone;
-    if (record_out != nullptr) *record_out = std::move(record);
-    return going;
-  }
-
-  sim::World& world() { return world_; }
-  agents::Planner& planner() { return *planner_; }
-  const std::vector<SignalState>& signals() const { return signals_; }
-
- private:
-  const RouteSetup& route_;
-  std::unique_ptr<agents::Planner> planner_;
-  agents::RouteNavigator navigator_;
-  metrics::RouteEvaluator evaluator_;
-  std::vector<SignalState> signals_;
-  sim::World world_;  // Last: built after, destroyed before, what it is observed with.
+/// The runner's closed loop with the expert (it holds the process's one World while it lives).
+struct ExpertLoop {
+  // Named, not a default-argument temporary: GCC 12 warns (falsely) of a dangling pointer.
+  static inline const metrics::CriteriaParams kCriteria{};
+  std::unique_ptr<agents::Planner> planner{agents::MakePlanner("expert")};
+  runner::ClosedLoop loop{Route(), *planner, kCriteria};
 };
 
 /// A whole recorded episode plus a snapshot of one tick, for the part benchmarks.
@@ -148,39 +59,33 @@ struct Recording {
 
 const Recording& Recorded() {
   static const Recording recording = [] {
-    const RouteSetup& route = Route();
     Recording built;
-    built.trace.header = route.header;
-    Episode episode(route);
+    ExpertLoop expert;
     // Snapshot mid-route, where traffic is around the ego (the route takes ~ 1000 ticks).
     constexpr Tick kSnapshotTick = 300;
-    TickRecord record;
-    bool going = true;
-    while (going) {
-      if (episode.world().tick() == kSnapshotTick) {
-        built.ego = episode.world().ego();
-        built.actors = episode.world().actors();
-        episode.ReadSignals();
-        built.signals = episode.signals();
+    while (expert.loop.Tick() == metrics::EndReason::kNone) {
+      const TickRecord& last = expert.loop.trace().ticks.back();
+      if (last.tick == kSnapshotTick) {
+        built.ego = last.ego;
+        built.actors = expert.loop.actors();
+        built.signals = last.signals;
         built.tick = kSnapshotTick;
       }
-      going = episode.Tick(&record);
-      built.trace.ticks.push_back(record);
     }
+    built.trace = expert.loop.trace();
     return built;
   }();
   return recording;
 }
 
 void BM_WorldStep(benchmark::State& state) {
-  const RouteSetup& route = Route();
-  auto episode = std::make_unique<Episode>(route);
+  auto expert = std::make_unique<ExpertLoop>();
   for (auto _ : state) {
-    if (!episode->Tick()) {
+    if (expert->loop.Tick() != metrics::EndReason::kNone) {
       // Starting SUMO is set-up, not a tick; one World at a time, so drop the old one first.
       state.PauseTiming();
-      episode.reset();
-      episode = std::make_unique<Episode>(route);
+      expert.reset();
+      expert = std::make_unique<ExpertLoop>();
       state.ResumeTiming();
     }
   }
@@ -215,11 +120,12 @@ void BM_EgoModelStep(benchmark::State& state) {
 BENCHMARK(BM_EgoModelStep)->Unit(benchmark::kNanosecond);
 
 void BM_ExpertStep(benchmark::State& state) {
-  const RouteSetup& route = Route();
+  const runner::PreparedEpisode& route = Route();
   const Recording& recording = Recorded();
   std::unique_ptr<agents::Planner> planner = agents::MakePlanner("expert");
-  planner->Reset(MixSeed(kSuiteSeed, "agent"));
-  agents::RouteNavigator navigator(route.global_plan);
+  planner->Reset(MixSeed(route.spec.seed, "agent"));
+  const std::vector<RoutePoint> global_plan = agents::DownsampleRoute(route.header.route);
+  agents::RouteNavigator navigator(global_plan);
   agents::Observation observation;
   observation.tick = recording.tick;
   observation.time = TickToSeconds(recording.tick);
@@ -227,7 +133,7 @@ void BM_ExpertStep(benchmark::State& state) {
   const RoutePoint& target = navigator.Update(recording.ego.pose.position);
   observation.target_point = target.pose.position;
   observation.command = target.option;
-  observation.global_plan = &route.global_plan;
+  observation.global_plan = &global_plan;
   observation.dense_route = &route.header.route;
   observation.actors = &recording.actors;
   observation.stop_lines = &route.header.stop_lines;

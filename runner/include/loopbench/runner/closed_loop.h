@@ -1,0 +1,61 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "loopbench/agents/planner.h"
+#include "loopbench/common/trace.h"
+#include "loopbench/metrics/criteria.h"
+#include "loopbench/runner/episode.h"
+
+namespace loopbench::runner {
+
+/// The planner threw from Reset: Bench2Drive's "Failed - Agent couldn't be set up".
+class AgentSetupError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+/// The planner threw from Step or returned an invalid control: "Failed - Agent crashed".
+class AgentError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+/// The simulator failed (SUMO refused to start or errored mid-step): "Failed - Simulation crashed".
+class SimulationError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The closed loop of one episode: the world (and through it the process's one SUMO), the
+/// scripted actors, the planner's navigation state, the recorded trace and the criteria.
+/// RunEpisode drives it to the end; benchmarks drive it tick by tick. At most one exists per
+/// process at a time, as for sim::World. Not thread-safe.
+class ClosedLoop {
+ public:
+  /// Starts the world and resets the planner with the episode's agent seed.
+  /// @throws SimulationError or AgentSetupError.
+  ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
+             const metrics::CriteriaParams& criteria = {});
+  ~ClosedLoop();
+  ClosedLoop(const ClosedLoop&) = delete;
+  ClosedLoop& operator=(const ClosedLoop&) = delete;
+
+  /// One 0.05 s tick, in Bench2Drive's order: observe, plan, apply the control and step the
+  /// world, then record the tick and evaluate the criteria. Returns why the route ends now, or
+  /// kNone. @throws AgentError or SimulationError; the trace keeps every completed tick.
+  metrics::EndReason Tick();
+
+  /// The observation the planner would get now (advances the route navigator, as Tick does).
+  agents::Observation Observe();
+
+  const Trace& trace() const;
+  const metrics::RouteEvaluator& evaluator() const;
+  /// Every actor but the ego now, sorted by id.
+  const std::vector<ActorView>& actors() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace loopbench::runner

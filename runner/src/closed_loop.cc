@@ -1,0 +1,156 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include "loopbench/runner/closed_loop.h"
+
+#include <optional>
+
+#include "loopbench/agents/route_navigator.h"
+#include "loopbench/common/random.h"
+#include "loopbench/sim/world.h"
+
+#include "scripted_actor.h"
+
+namespace loopbench::runner {
+
+namespace {
+
+sim::WorldParams MakeWorldParams(const PreparedEpisode& episode) {
+  sim::WorldParams params;
+  params.net_file = episode.spec.town;
+  params.seed = MixSeed(episode.spec.seed, "traffic");
+  params.ego_start = episode.header.route.points.front().pose;
+  params.background_vehicles = episode.spec.background_vehicles;
+  return params;
+}
+
+/// Starts the world, turning any failure into a SimulationError.
+std::unique_ptr<sim::World> StartWorld(const PreparedEpisode& episode) {
+  try {
+    return std::make_unique<sim::World>(MakeWorldParams(episode));
+  } catch (const std::exception& error) {
+    throw SimulationError(std::string("simulation set-up: ") + error.what());
+  }
+}
+
+}  // namespace
+
+struct ClosedLoop::Impl {
+  const PreparedEpisode& episode;
+  agents::Planner& planner;
+  std::vector<RoutePoint> global_plan;
+  agents::RouteNavigator navigator;
+  metrics::RouteEvaluator evaluator;
+  Trace trace;
+  std::vector<ScriptedActorController> actors;
+  std::unique_ptr<sim::World> world;
+  /// One per stop line of the route, as the world shows them now: read once per tick, after
+  /// the step, and used both for that tick's record and the next tick's observation.
+  std::vector<SignalState> signals;
+
+  Impl(const PreparedEpisode& e, agents::Planner& p, const metrics::CriteriaParams& criteria)
+      : episode(e),
+        planner(p),
+        global_plan(agents::DownsampleRoute(e.header.route)),
+        navigator(global_plan),
+        evaluator(e.header, criteria),
+        world(StartWorld(e)) {
+    trace.header = e.header;
+    for (const auto& actor_spec : e.spec.actors) {
+      const sim::ScriptedActorSpec spec{actor_spec.kind, actor_spec.pose, actor_spec.length,
+                                        actor_spec.width};
+      actors.emplace_back(actor_spec, world->AddScriptedActor(spec));
+    }
+    ReadSignals();
+  }
+
+  void ReadSignals() {
+    signals.clear();
+    for (const StopLine& line : episode.header.stop_lines) {
+      signals.push_back(world->Signal(line.signal_id, line.link_index));
+    }
+  }
+
+  agents::Observation Observe() {
+    agents::Observation observation;
+    observation.tick = world->tick();
+    observation.time = TickToSeconds(world->tick());
+    observation.ego = world->ego();
+    const RoutePoint& target = navigator.Update(observation.ego.pose.position);
+    observation.target_point = target.pose.position;
+    observation.command = target.option;
+    observation.global_plan = &global_plan;
+    if (planner.privileged()) {
+      observation.dense_route = &episode.header.route;
+      observation.actors = &world->actors();
+      observation.stop_lines = &episode.header.stop_lines;
+      observation.signals = &signals;
+    }
+    return observation;
+  }
+
+  TickRecord Record() const {
+    TickRecord record;
+    record.tick = world->tick();
+    record.ego = world->ego();
+    record.contacts = world->new_contacts();
+    record.signals = signals;
+    double speed_sum = 0.0;
+    for (const ActorView& actor : world->actors()) {
+      if (!actor.background || actor.kind != ActorKind::kVehicle) continue;
+      ++record.background_vehicle_count;
+      speed_sum += Norm(actor.velocity);
+    }
+    if (record.background_vehicle_count > 0) {
+      record.background_mean_speed = speed_sum / record.background_vehicle_count;
+    }
+    return record;
+  }
+
+  VehicleControl Plan() {
+    try {
+      const VehicleControl control = planner.Step(Observe());
+      ValidateControl(control);
+      return control;
+    } catch (const std::exception& error) {
+      throw AgentError(std::string("planner: ") + error.what());
+    }
+  }
+
+  void StepWorld(const VehicleControl& control) {
+    for (auto& actor : actors) {
+      actor.Step(world->ego().pose.position, kTickSeconds);
+      world->SetActorPose(actor.id(), actor.pose(), actor.velocity());
+    }
+    try {
+      world->Step(control);
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("simulation: ") + error.what());
+    }
+  }
+};
+
+ClosedLoop::ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
+                       const metrics::CriteriaParams& criteria)
+    : impl_(std::make_unique<Impl>(episode, planner, criteria)) {
+  try {
+    planner.Reset(MixSeed(episode.spec.seed, "agent"));
+  } catch (const std::exception& error) {
+    throw AgentSetupError(std::string("planner set-up: ") + error.what());
+  }
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+metrics::EndReason ClosedLoop::Tick() {
+  impl_->StepWorld(impl_->Plan());
+  impl_->ReadSignals();
+  impl_->trace.ticks.push_back(impl_->Record());
+  return impl_->evaluator.Update(impl_->trace.ticks.back());
+}
+
+agents::Observation ClosedLoop::Observe() { return impl_->Observe(); }
+const Trace& ClosedLoop::trace() const { return impl_->trace; }
+const metrics::RouteEvaluator& ClosedLoop::evaluator() const { return impl_->evaluator; }
+const std::vector<ActorView>& ClosedLoop::actors() const { return impl_->world->actors(); }
+
+}  // namespace loopbench::runner
