@@ -3,3 +3,4 @@ loopbench_add_test(render_test SOURCES bev_test.cc DEPS loopbench::render loopbe
 target_include_directories(render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(render_test PRIVATE ${OpenCV_LIBS})
 add_dependencies(render_test loopbench_towns)
+target_include_directories(render_test PRIVATE ${CMAKE_SOURCE_DIR}/render/src)

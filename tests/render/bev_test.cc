@@ -14,21 +14,11 @@
 
 #include <gtest/gtest.h>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#pragma GCC diagnostic ignored "-Wcast-align"
-#pragma GCC diagnostic ignored "-Woverloaded-virtual"
-#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#pragma GCC diagnostic pop
-
 #include "loopbench/routes/road_network.h"
 #include "loopbench/routes/route_planner.h"
 #include "loopbench/routes/towns.h"
+
+#include "opencv_headers.h"
 
 namespace loopbench::render {
 namespace {
