@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -86,6 +87,45 @@ LaneType ClassifyLane(const pugi::xml_node& lane, std::string_view edge_lane_typ
   if (edge_lane_type == "parking") return LaneType::kParking;
   return type;
 }
+
+// The built-in towns name a lane's role in a lane param (a parking lane's classes alone do not
+// say it is one).
+std::optional<LaneType> LaneTypeParam(const pugi::xml_node& lane) {
+  for (const pugi::xml_node param : lane.children("param")) {
+    if (std::string_view(param.attribute("key").value()) != "loopbench.lane_type") continue;
+    const std::string_view value = param.attribute("value").value();
+    if (value == "driving") return LaneType::kDriving;
+    if (value == "sidewalk") return LaneType::kSidewalk;
+    if (value == "bike") return LaneType::kBike;
+    if (value == "parking") return LaneType::kParking;
+    if (value == "shoulder") return LaneType::kShoulder;
+    return LaneType::kOther;
+  }
+  return std::nullopt;
+}
+
+bool InsidePolygon(const std::vector<Vec2>& polygon, Vec2 p) {
+  bool inside = false;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Vec2 a = polygon[i];
+    const Vec2 b = polygon[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+// Direction of travel at the end of a shape (the last segment with a length).
+double EndHeading(const std::vector<Vec2>& shape) {
+  const Vec2 end = shape.back();
+  size_t k = shape.size() - 1;
+  while (k > 0 && Distance(shape[k - 1], end) <= 1e-9) --k;
+  const Vec2 direction = k > 0 ? end - shape[k - 1] : Vec2{1.0, 0.0};
+  return std::atan2(direction.y, direction.x);
+}
+
+enum class StopSign : std::uint8_t { kNone, kTwoWay, kAllWay };
 
 struct Segment {
   Vec2 a;
@@ -184,10 +224,30 @@ struct RoadNetwork::Impl {
   std::filesystem::path file;
   std::vector<Lane> lanes;
   std::vector<Connection> connections;
+  std::vector<Junction> junctions;
+  std::vector<std::pair<Vec2, Vec2>> junction_boxes;  // (low, high) of each outline
+  std::unordered_map<std::string, int> junction_by_id;
+  std::vector<int> left_lane;
+  std::vector<int> right_lane;
   std::unordered_map<std::string, int> lane_by_id;
   std::vector<std::vector<int>> connections_from;  // per lane, indices into connections
   Vec2 net_offset;
   std::array<SegmentGrid, kLaneTypeCount> grids;
+
+  // A lane stops at a stop sign when every link it has is a stop link (state s or w): at a
+  // two-way stop a major road's left turn is a stop link too, but its straight link is not.
+  StopSign StopSignAt(int lane) const {
+    bool any = false;
+    bool all_way = false;
+    for (const int index : connections_from[static_cast<size_t>(lane)]) {
+      const char state = connections[static_cast<size_t>(index)].state;
+      if (state != 's' && state != 'w') return StopSign::kNone;
+      any = true;
+      all_way = all_way || state == 'w';
+    }
+    if (!any) return StopSign::kNone;
+    return all_way ? StopSign::kAllWay : StopSign::kTwoWay;
+  }
 
   LanePosition MakePosition(const Pose2& pose, const SegmentGrid& grid,
                             const Candidate& best) const {
@@ -306,10 +366,13 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
     }
   }
 
+  std::vector<std::pair<size_t, std::string>> lane_to_junction;
+  std::vector<std::pair<size_t, std::string>> lane_neigh;
   for (const pugi::xml_node edge : net.children("edge")) {
     const std::string edge_id = input.RequiredText(edge, "id");
     const std::string_view function = edge.attribute("function").value();
     const std::string edge_type = edge.attribute("type").value();
+    const std::string to_junction = edge.attribute("to").value();
     std::vector<std::string_view> lane_types;
     for (size_t start = 0; !edge_type.empty();) {
       const size_t bar = edge_type.find('|', start);
@@ -334,8 +397,12 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
                                              static_cast<size_t>(lane.index) < lane_types.size()
                                          ? lane_types[static_cast<size_t>(lane.index)]
                                          : std::string_view();
-      lane.type = ClassifyLane(lane_node, piece);
+      lane.type = LaneTypeParam(lane_node).value_or(ClassifyLane(lane_node, piece));
       if (lane.crossing || lane.walking_area) lane.type = LaneType::kOther;
+      if (!to_junction.empty()) lane_to_junction.push_back({impl.lanes.size(), to_junction});
+      if (const pugi::xml_node neigh = lane_node.child("neigh")) {
+        lane_neigh.push_back({impl.lanes.size(), neigh.attribute("lane").value()});
+      }
       lane.speed_limit = input.RequiredNumber(lane_node, "speed");
       lane.width = input.OptionalNumber(lane_node, "width").value_or(kDefaultLaneWidth);
       const std::string shape_text = input.RequiredText(lane_node, "shape");
@@ -368,6 +435,66 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
     }
     return it->second;
   };
+  for (const pugi::xml_node node : net.children("junction")) {
+    const std::string_view type = node.attribute("type").value();
+    if (type == "internal") continue;
+    Junction junction;
+    junction.id = input.RequiredText(node, "id");
+    junction.type = type;
+    junction.position = {input.RequiredNumber(node, "x"), input.RequiredNumber(node, "y")};
+    if (const pugi::xml_attribute shape = node.attribute("shape")) {
+      std::optional<std::vector<Vec2>> points = ParseShape(shape.value());
+      if (!points) input.Fail(node, "attribute shape", "cannot parse it as \"x,y x,y ...\"");
+      junction.shape = std::move(*points);
+    }
+    const int index = static_cast<int>(impl.junctions.size());
+    if (!impl.junction_by_id.emplace(junction.id, index).second) {
+      input.Fail(node, "", "duplicate junction id");
+    }
+    for (const std::string_view word : SplitSpaces(node.attribute("incLanes").value())) {
+      const auto it = impl.lane_by_id.find(std::string(word));
+      if (it != impl.lane_by_id.end()) junction.incoming_lanes.push_back(it->second);
+    }
+    for (const std::string_view word : SplitSpaces(node.attribute("intLanes").value())) {
+      const auto it = impl.lane_by_id.find(std::string(word));
+      if (it != impl.lane_by_id.end()) impl.lanes[static_cast<size_t>(it->second)].junction = index;
+    }
+    Vec2 low = junction.position;
+    Vec2 high = junction.position;
+    for (const Vec2 p : junction.shape) {
+      low = {std::min(low.x, p.x), std::min(low.y, p.y)};
+      high = {std::max(high.x, p.x), std::max(high.y, p.y)};
+    }
+    impl.junction_boxes.push_back({low, high});
+    impl.junctions.push_back(std::move(junction));
+  }
+  for (const auto& [lane, junction_id] : lane_to_junction) {
+    const auto it = impl.junction_by_id.find(junction_id);
+    if (it != impl.junction_by_id.end()) impl.lanes[lane].junction = it->second;
+  }
+  for (const auto& [lane, neigh_id] : lane_neigh) {
+    const auto it = impl.lane_by_id.find(neigh_id);
+    if (it != impl.lane_by_id.end()) impl.lanes[lane].opposite = it->second;
+  }
+  // Neighbours within an edge, by index.
+  {
+    std::unordered_map<std::string, std::vector<std::pair<int, int>>> by_edge;
+    for (int i = 0; i < static_cast<int>(impl.lanes.size()); ++i) {
+      by_edge[impl.lanes[static_cast<size_t>(i)].edge_id].push_back(
+          {impl.lanes[static_cast<size_t>(i)].index, i});
+    }
+    impl.left_lane.assign(impl.lanes.size(), -1);
+    impl.right_lane.assign(impl.lanes.size(), -1);
+    for (auto& [edge_id, members] : by_edge) {
+      std::sort(members.begin(), members.end());
+      for (size_t k = 1; k < members.size(); ++k) {
+        if (members[k].first != members[k - 1].first + 1) continue;
+        impl.left_lane[static_cast<size_t>(members[k - 1].second)] = members[k].second;
+        impl.right_lane[static_cast<size_t>(members[k].second)] = members[k - 1].second;
+      }
+    }
+  }
+
   impl.connections_from.assign(impl.lanes.size(), {});
   for (const pugi::xml_node node : net.children("connection")) {
     Connection connection;
@@ -386,6 +513,8 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
     connection.direction = dir.empty() ? 's' : dir[0];
     connection.signal_id = node.attribute("tl").value();
     connection.link_index = input.OptionalInt(node, "linkIndex").value_or(-1);
+    const std::string_view state = node.attribute("state").value();
+    connection.state = state.empty() ? 'M' : state[0];
     impl.connections_from[static_cast<size_t>(connection.from_lane)].push_back(
         static_cast<int>(impl.connections.size()));
     impl.connections.push_back(std::move(connection));
@@ -406,6 +535,41 @@ RoadNetwork RoadNetwork::Load(const std::filesystem::path& net_file) {
     }
   }
   for (SegmentGrid& grid : impl.grids) grid.Build();
+
+  // Nets without <neigh> (CARLA's): the opposite lane of a two-way road's leftmost driving lane
+  // runs the other way one lane width to its left.
+  for (int i = 0; i < static_cast<int>(impl.lanes.size()); ++i) {
+    Lane& lane = impl.lanes[static_cast<size_t>(i)];
+    if (lane.opposite >= 0 || lane.internal || lane.type != LaneType::kDriving) continue;
+    const int left = impl.left_lane[static_cast<size_t>(i)];
+    if (left >= 0 && impl.lanes[static_cast<size_t>(left)].type == LaneType::kDriving) continue;
+    const double half = 0.5 * lane.length;
+    // The lane's middle and heading there.
+    Vec2 middle = lane.shape.front();
+    double heading = 0.0;
+    double walked = 0.0;
+    for (size_t k = 1; k < lane.shape.size(); ++k) {
+      const double length = Distance(lane.shape[k - 1], lane.shape[k]);
+      if (length <= 1e-9) continue;
+      const Vec2 d = lane.shape[k] - lane.shape[k - 1];
+      heading = std::atan2(d.y, d.x);
+      if (walked + length >= half) {
+        middle = lane.shape[k - 1] + d * ((half - walked) / length);
+        break;
+      }
+      walked += length;
+    }
+    const Vec2 probe = middle + LeftNormal(UnitVector(heading)) * lane.width;
+    const Pose2 probe_pose{probe, WrapAngle(heading + std::numbers::pi)};
+    for (const LanePosition& candidate :
+         network.LanesWithin(probe_pose, 0.5 * lane.width, LaneType::kDriving)) {
+      const Lane& other = impl.lanes[static_cast<size_t>(candidate.lane)];
+      if (other.internal || other.edge_id == lane.edge_id) continue;
+      if (std::abs(candidate.heading_difference) > 0.5) continue;
+      lane.opposite = candidate.lane;
+      break;
+    }
+  }
   return network;
 }
 
@@ -413,6 +577,132 @@ const std::filesystem::path& RoadNetwork::file() const { return impl_->file; }
 const std::vector<Lane>& RoadNetwork::lanes() const { return impl_->lanes; }
 const std::vector<Connection>& RoadNetwork::connections() const { return impl_->connections; }
 Vec2 RoadNetwork::net_offset() const { return impl_->net_offset; }
+const std::vector<Junction>& RoadNetwork::junctions() const { return impl_->junctions; }
+
+int RoadNetwork::FindJunction(const std::string& junction_id) const {
+  const auto it = impl_->junction_by_id.find(junction_id);
+  return it == impl_->junction_by_id.end() ? -1 : it->second;
+}
+
+int RoadNetwork::LeftLane(int lane) const {
+  if (lane < 0 || lane >= static_cast<int>(impl_->lanes.size())) return -1;
+  return impl_->left_lane[static_cast<size_t>(lane)];
+}
+
+int RoadNetwork::RightLane(int lane) const {
+  if (lane < 0 || lane >= static_cast<int>(impl_->lanes.size())) return -1;
+  return impl_->right_lane[static_cast<size_t>(lane)];
+}
+
+int RoadNetwork::OppositeLane(int lane) const {
+  if (lane < 0 || lane >= static_cast<int>(impl_->lanes.size())) return -1;
+  return impl_->lanes[static_cast<size_t>(lane)].opposite;
+}
+
+int RoadNetwork::JunctionAt(Vec2 point) const {
+  for (size_t i = 0; i < impl_->junctions.size(); ++i) {
+    const auto& [low, high] = impl_->junction_boxes[i];
+    if (point.x < low.x || point.y < low.y || point.x > high.x || point.y > high.y) continue;
+    const std::vector<Vec2>& shape = impl_->junctions[i].shape;
+    if (shape.size() >= 3 && InsidePolygon(shape, point)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool RoadNetwork::IsOn(Vec2 point, LaneType type) const {
+  const auto within = [&](LaneType lane_type) {
+    // Lanes are at most a few metres wide; 5 m covers the widest and filters by width after.
+    for (const LanePosition& position : LanesWithin({point, 0.0}, 5.0, lane_type)) {
+      const Lane& lane = impl_->lanes[static_cast<size_t>(position.lane)];
+      if (lane.walking_area) {
+        if (InsidePolygon(lane.shape, point)) return true;
+        continue;
+      }
+      if (position.distance <= 0.5 * lane.width) {
+        if (lane_type == LaneType::kOther && !lane.crossing) continue;
+        return true;
+      }
+    }
+    return false;
+  };
+  if (within(type)) return true;
+  // Pedestrian space is sidewalks plus crossings and walking areas (typed kOther).
+  return type == LaneType::kSidewalk && within(LaneType::kOther);
+}
+
+std::optional<StopAhead> RoadNetwork::StopLineAhead(int lane_index, double s) const {
+  if (lane_index < 0 || lane_index >= static_cast<int>(impl_->lanes.size())) return std::nullopt;
+  const Lane& lane = impl_->lanes[static_cast<size_t>(lane_index)];
+  if (lane.junction < 0) return std::nullopt;
+  StopAhead ahead;
+  ahead.junction = lane.junction;
+  ahead.distance = std::max(0.0, lane.length - s);
+  ahead.line = {lane.shape.back(), EndHeading(lane.shape)};
+  for (const int index : impl_->connections_from[static_cast<size_t>(lane_index)]) {
+    const Connection& connection = impl_->connections[static_cast<size_t>(index)];
+    if (!connection.signal_id.empty() && ahead.signal_id.empty()) {
+      ahead.signal_id = connection.signal_id;
+    }
+  }
+  ahead.stop_sign = impl_->StopSignAt(lane_index) != StopSign::kNone;
+  return ahead;
+}
+
+std::vector<StopSignLine> RoadNetwork::StopSigns() const {
+  std::vector<StopSignLine> lines;
+  for (int i = 0; i < static_cast<int>(impl_->lanes.size()); ++i) {
+    const Lane& lane = impl_->lanes[static_cast<size_t>(i)];
+    if (lane.internal || lane.junction < 0 || lane.type == LaneType::kSidewalk) continue;
+    const StopSign sign = impl_->StopSignAt(i);
+    if (sign == StopSign::kNone) continue;
+    const bool all_way = sign == StopSign::kAllWay;
+    StopSignLine line;
+    line.junction_id = impl_->junctions[static_cast<size_t>(lane.junction)].id;
+    line.lane_id = lane.id;
+    line.all_way = all_way;
+    line.pose = {lane.shape.back(), EndHeading(lane.shape)};
+    const Vec2 left = LeftNormal(UnitVector(line.pose.heading)) * (0.5 * lane.width);
+    line.left = line.pose.position + left;
+    line.right = line.pose.position - left;
+    lines.push_back(std::move(line));
+  }
+  std::sort(lines.begin(), lines.end(), [](const StopSignLine& a, const StopSignLine& b) {
+    if (a.junction_id != b.junction_id) return a.junction_id < b.junction_id;
+    return a.lane_id < b.lane_id;
+  });
+  return lines;
+}
+
+std::vector<ParkingSlot> RoadNetwork::ParkingSlots() const {
+  std::vector<ParkingSlot> slots;
+  for (int i = 0; i < static_cast<int>(impl_->lanes.size()); ++i) {
+    const Lane& lane = impl_->lanes[static_cast<size_t>(i)];
+    if (lane.type != LaneType::kParking || lane.internal) continue;
+    const int count = static_cast<int>(std::floor(lane.length / kParkingSlotLength));
+    if (count <= 0) continue;
+    // Centred: the slots' ends leave the same margin at both lane ends.
+    const double margin = 0.5 * (lane.length - count * kParkingSlotLength);
+    for (int k = 0; k < count; ++k) {
+      ParkingSlot slot;
+      slot.lane = i;
+      slot.s = margin + (k + 0.5) * kParkingSlotLength;
+      double walked = 0.0;
+      for (size_t j = 1; j < lane.shape.size(); ++j) {
+        const Vec2 d = lane.shape[j] - lane.shape[j - 1];
+        const double length = Norm(d);
+        if (length <= 1e-9) continue;
+        if (walked + length >= slot.s || j + 1 == lane.shape.size()) {
+          const double t = std::clamp((slot.s - walked) / length, 0.0, 1.0);
+          slot.pose = {lane.shape[j - 1] + d * t, std::atan2(d.y, d.x)};
+          break;
+        }
+        walked += length;
+      }
+      slots.push_back(slot);
+    }
+  }
+  return slots;
+}
 
 int RoadNetwork::FindLane(const std::string& lane_id) const {
   const auto it = impl_->lane_by_id.find(lane_id);

@@ -12,7 +12,10 @@
 
 namespace loopbench::routes {
 
-std::vector<std::string> BuiltInTownNames() { return {"town01_grid"}; }
+std::vector<std::string> BuiltInTownNames() {
+  return {"town01_grid",    "town02_stop_signs", "town03_one_way", "town04_arterial",
+          "town05_parking", "town06_rural",      "town07_highway", "town08_dos_wide"};
+}
 
 std::filesystem::path ResolveTown(const std::string& name_or_path) {
   std::error_code error;

@@ -22,6 +22,11 @@ function(loopbench_add_town name)
 endfunction()
 
 loopbench_add_town(town01_grid)
+# Written by generate_towns.py (the generated plain XML is committed, the nets are not).
+foreach(town town02_stop_signs town03_one_way town04_arterial town05_parking town06_rural
+             town07_highway town08_dos_wide)
+  loopbench_add_town(${town})
+endforeach()
 
 add_custom_target(loopbench_towns ALL DEPENDS ${LOOPBENCH_TOWN_NETS})
 add_dependencies(loopbench_routes loopbench_towns)
