@@ -1,5 +1,5 @@
 # sim: the World (ego model, Box2D contacts, SUMO background traffic through libsumo).
 loopbench_add_module(sim
-  SOURCES src/ego_model.cc src/world.cc src/contact_detector.cc src/sumo_traffic.cc
+  SOURCES src/actors.cc src/controllers.cc src/ego_model.cc src/world.cc src/contact_detector.cc src/sumo_traffic.cc
   PUBLIC_DEPS loopbench::common
   PRIVATE_DEPS box2d::box2d libsumo::libsumo)

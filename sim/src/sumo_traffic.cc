@@ -300,12 +300,25 @@ void SumoTraffic::Step() {
     for (const auto& [id, mirrored] : mirrored_) PushMirrored(mirrored);
     libsumo::Simulation::step();
     ReadActors();
-    SpawnBackground();
+    RemoveFromClosedLanes();
+    if (spawning_) SpawnBackground();
   } catch (const libsumo::TraCIException& error) {
     RethrowAsRuntimeError(error);
   } catch (const libsumo::FatalTraCIError& error) {
     RethrowAsRuntimeError(error);
   }
+}
+
+void SumoTraffic::RemoveFromClosedLanes() {
+  if (closed_lanes_.empty()) return;
+  std::vector<ActorId> doomed;
+  for (const auto& [id, driven] : driven_) {
+    if (!driven.seen) continue;
+    if (closed_lanes_.count(libsumo::Vehicle::getLaneID(driven.sumo_id)) != 0) {
+      doomed.push_back(id);
+    }
+  }
+  for (const ActorId id : doomed) RemoveDriven(id);
 }
 
 void SumoTraffic::ReadActors() {
@@ -328,6 +341,7 @@ void SumoTraffic::ReadActors() {
     // Gone: arrived, or discarded by SUMO's insertion (neither running nor waiting to depart).
     const bool running = on_net.count(driven.sumo_id) != 0;
     if (arrived.count(driven.sumo_id) != 0 || (!running && pending.count(driven.sumo_id) == 0)) {
+      held_.erase(it->first);
       it = driven_.erase(it);
       continue;
     }
@@ -336,6 +350,7 @@ void SumoTraffic::ReadActors() {
         driven.length = libsumo::Vehicle::getLength(driven.sumo_id);
         driven.width = libsumo::Vehicle::getWidth(driven.sumo_id);
         driven.seen = true;
+        if (max_speed_ > 0.0) libsumo::Vehicle::setMaxSpeed(driven.sumo_id, max_speed_);
       }
       const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(driven.sumo_id);
       const double heading = FromSumoAngle(libsumo::Vehicle::getAngle(driven.sumo_id));
@@ -365,6 +380,8 @@ void SumoTraffic::ReadActors() {
     ActorView view;
     view.id = id;
     view.kind = ActorKind::kPedestrian;
+    view.subtype = ActorSubtype::kPedestrian;
+    view.height = 1.8;
     view.length = libsumo::Person::getLength(person);
     view.width = libsumo::Person::getWidth(person);
     const libsumo::TraCIPosition front = libsumo::Person::getPosition(person);
@@ -377,6 +394,109 @@ void SumoTraffic::ReadActors() {
   pedestrians_ = std::move(still_here);
   std::sort(actors_.begin(), actors_.end(),
             [](const ActorView& a, const ActorView& b) { return a.id < b.id; });
+}
+
+double SumoTraffic::DistanceOffLanes(Vec2 point) const {
+  try {
+    // "ignoring": the nearest lane of any vehicle class, sidewalks included.
+    const libsumo::TraCIRoadPosition road =
+        libsumo::Simulation::convertRoad(point.x, point.y, false, "ignoring");
+    const std::string lane = LaneOf(road.edgeID, road.laneIndex);
+    const double off = MinDistanceToShape(libsumo::Lane::getShape(lane), point) -
+                       0.5 * libsumo::Lane::getWidth(lane);
+    return std::max(0.0, off);
+  } catch (const libsumo::TraCIException&) {
+    return INFINITY;  // no lane at all
+  }
+}
+
+void SumoTraffic::RemoveDriven(ActorId id) {
+  const auto it = driven_.find(id);
+  if (it == driven_.end()) return;
+  try {
+    libsumo::Vehicle::remove(it->second.sumo_id);
+  } catch (const libsumo::TraCIException&) {
+    // Already gone from SUMO.
+  }
+  driven_.erase(it);
+  held_.erase(id);
+  actors_.erase(std::remove_if(actors_.begin(), actors_.end(),
+                               [id](const ActorView& view) { return view.id == id; }),
+                actors_.end());
+}
+
+void SumoTraffic::HoldSpeed(ActorId id, bool hold) {
+  const auto it = driven_.find(id);
+  if (it == driven_.end() || !it->second.seen) return;
+  try {
+    // setSpeed holds until -1 hands the vehicle back to its car-following model.
+    libsumo::Vehicle::setSpeed(it->second.sumo_id, hold ? 0.0 : -1.0);
+  } catch (const libsumo::TraCIException& error) {
+    RethrowAsRuntimeError(error);
+  }
+  if (hold) {
+    held_.insert(id);
+  } else {
+    held_.erase(id);
+  }
+}
+
+void SumoTraffic::SetMaxSpeed(double speed) {
+  max_speed_ = std::max(0.0, speed);
+  try {
+    const double cap =
+        max_speed_ > 0.0 ? max_speed_ : libsumo::VehicleType::getMaxSpeed(kDefaultType);
+    for (const auto& [id, driven] : driven_) {
+      if (driven.seen) libsumo::Vehicle::setMaxSpeed(driven.sumo_id, cap);
+    }
+  } catch (const libsumo::TraCIException& error) {
+    RethrowAsRuntimeError(error);
+  }
+}
+
+void SumoTraffic::CloseLane(const std::string& lane_id, bool closed) {
+  if (closed) {
+    closed_lanes_.insert(lane_id);
+  } else {
+    closed_lanes_.erase(lane_id);
+  }
+}
+
+std::vector<std::string> SumoTraffic::SignalIds() const {
+  std::vector<std::string> ids = libsumo::TrafficLight::getIDList();
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::string SumoTraffic::SignalString(const std::string& signal_id) const {
+  try {
+    return libsumo::TrafficLight::getRedYellowGreenState(signal_id);
+  } catch (const libsumo::TraCIException&) {
+    throw std::invalid_argument("no traffic light '" + signal_id + "'");
+  }
+}
+
+void SumoTraffic::HoldSignal(const std::string& signal_id, const std::string& state) {
+  try {
+    if (held_signals_.count(signal_id) == 0) {
+      held_signals_[signal_id] = libsumo::TrafficLight::getProgram(signal_id);
+    }
+    // A state set by hand stays until the program is switched back.
+    libsumo::TrafficLight::setRedYellowGreenState(signal_id, state);
+  } catch (const libsumo::TraCIException& error) {
+    RethrowAsRuntimeError(error);
+  }
+}
+
+void SumoTraffic::ResumeSignal(const std::string& signal_id) {
+  const auto it = held_signals_.find(signal_id);
+  if (it == held_signals_.end()) return;
+  try {
+    libsumo::TrafficLight::setProgram(signal_id, it->second);
+  } catch (const libsumo::TraCIException& error) {
+    RethrowAsRuntimeError(error);
+  }
+  held_signals_.erase(it);
 }
 
 SignalState SumoTraffic::Signal(const std::string& signal_id, int link_index) const {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,27 @@ class SumoTraffic {
   /// background up. @throws std::runtime_error with SUMO's message when SUMO fails.
   void Step();
 
+  /// m from `point` to the edge of the nearest lane of any kind (0 on a lane).
+  double DistanceOffLanes(Vec2 point) const;
+  /// Removes a SUMO-driven vehicle now (background ones are replaced by the top-up).
+  void RemoveDriven(ActorId id);
+  /// Holds a SUMO-driven vehicle at speed 0 (true) or gives it back to SUMO's car following.
+  void HoldSpeed(ActorId id, bool hold);
+  /// Caps every SUMO-driven vehicle's speed, m/s; 0 lifts the cap.
+  void SetMaxSpeed(double speed);
+  /// Keeps SUMO lane `lane_id` free of SUMO-driven vehicles (removed each Step) while closed.
+  void CloseLane(const std::string& lane_id, bool closed);
+  /// Whether the background traffic is topped up to its target.
+  void SetSpawning(bool on) { spawning_ = on; }
+
+  /// The traffic lights' ids, sorted.
+  std::vector<std::string> SignalIds() const;
+  /// The light's whole state string (SUMO's "rrGG..."). @throws std::invalid_argument if unknown.
+  std::string SignalString(const std::string& signal_id) const;
+  /// Holds the light at `state` until ResumeSignal.
+  void HoldSignal(const std::string& signal_id, const std::string& state);
+  void ResumeSignal(const std::string& signal_id);
+
   /// SUMO-driven actors after the last Step (background = true), sorted by id.
   const std::vector<ActorView>& actors() const { return actors_; }
 
@@ -84,6 +106,7 @@ class SumoTraffic {
   std::vector<std::string> RandomRoute(const std::string& origin);
   void PushMirrored(const Mirrored& mirrored);
   void ReadActors();
+  void RemoveFromClosedLanes();
 
   std::function<ActorId()> allocate_id_;
   RandomStream random_;
@@ -95,6 +118,12 @@ class SumoTraffic {
   std::map<ActorId, Driven> driven_;            // SUMO-driven vehicles, by id
   std::map<std::string, ActorId> pedestrians_;  // SUMO persons seen, by SUMO id
   std::uint64_t next_sumo_index_{0};
+  bool spawning_{true};
+  double max_speed_{0.0};                            // m/s, 0: no cap
+  std::set<ActorId> held_;                           // SUMO-driven vehicles held at speed 0
+  std::set<std::string> closed_lanes_;               // SUMO lane ids
+  std::map<std::string, std::string> held_signals_;  // tls id -> its program before
+
   std::vector<ActorView> actors_;
 };
 

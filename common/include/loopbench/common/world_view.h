@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "loopbench/common/ids.h"
@@ -27,6 +29,35 @@ struct EgoState {
   double forward_speed() const { return Dot(velocity, pose.Forward()); }
 };
 
+/// What an actor looks like, finer than ActorKind: cameras pick meshes and sizes by it.
+enum class ActorSubtype : std::uint8_t {
+  kCar,
+  kVan,
+  kTruck,
+  kBus,
+  kEmergency,  ///< An emergency vehicle (ambulance, police car, fire truck).
+  kBicycle,
+  kMotorbike,
+  kPedestrian,
+  kCone,
+  kBarrier,
+  kWarningSign,  ///< A construction or warning triangle sign.
+  kParkedCar,    ///< A static parked vehicle (Bench2Drive's scenery, kind kStatic).
+  kAccident,     ///< Debris of an accident scene (kind kStatic).
+  kOther,
+};
+
+/// The subtype's name, lower_snake (e.g. "warning_sign").
+constexpr std::string_view ToString(ActorSubtype subtype) {
+  constexpr std::string_view kNames[] = {
+      "car",        "van",  "truck",   "bus",          "emergency",  "bicycle",  "motorbike",
+      "pedestrian", "cone", "barrier", "warning_sign", "parked_car", "accident", "other"};
+  return kNames[static_cast<std::size_t>(subtype)];
+}
+
+/// Which side of a vehicle a door opens on, seen from the vehicle.
+enum class DoorSide : std::uint8_t { kNone, kLeft, kRight };
+
 /// Another actor as every consumer outside sim/ sees it.
 struct ActorView {
   ActorId id;
@@ -36,6 +67,13 @@ struct ActorView {
   double length{4.5};      ///< m, along the heading.
   double width{1.9};       ///< m.
   bool background{false};  ///< Driven by SUMO's background traffic (Bench2Drive's 'background').
+  ActorSubtype subtype{ActorSubtype::kCar};
+  double height{1.5};              ///< m, for the cameras.
+  bool lights_on{false};           ///< Emergency lights flashing (emergency vehicles).
+  DoorSide door{DoorSide::kNone};  ///< The side whose door is open; kNone when shut.
+  /// m by which an open door widens the footprint on its side. While a door is open, pose,
+  /// length and width describe the whole footprint, door included (what contacts use).
+  double door_extent{0.0};
 };
 
 /// The state of one signal as the lane that meets it sees it.

@@ -11,6 +11,8 @@
 #include "loopbench/common/control.h"
 #include "loopbench/common/time.h"
 #include "loopbench/common/world_view.h"
+#include "loopbench/sim/actors.h"
+#include "loopbench/sim/controllers.h"
 #include "loopbench/sim/ego_model.h"
 
 namespace loopbench::sim {
@@ -57,8 +59,62 @@ class World {
   /// @throws std::runtime_error when no lane is near `pose`.
   ActorId AddTrafficVehicle(const Pose2& pose, double speed);
 
-  /// One tick: applies `control` to the ego, mirrors ego and scripted actors into SUMO, steps
-  /// SUMO by one tick, then collects the contacts that began.
+  /// Adds a scripted actor or prop (any ActorSubtype) whose pose the caller or a controller
+  /// sets each tick. It is mirrored into SUMO so that traffic reacts to it; background vehicles
+  /// it lands on are removed.
+  /// @throws InputError (file: the net, place: the actor's name) when its centre is off the map
+  /// (further than spec.max_distance_off_lane from every lane) or its footprint overlaps the ego
+  /// or another scripted actor.
+  ActorId AddActor(const ActorSpec& spec);
+  /// Opens the door on `side` (the footprint widens by the spec's door_extent on that side) or
+  /// shuts it (DoorSide::kNone). @throws std::invalid_argument when `id` is not scripted.
+  void SetDoor(ActorId id, DoorSide side);
+  /// Switches an actor's emergency lights. @throws std::invalid_argument when not scripted.
+  void SetLights(ActorId id, bool on);
+  /// The actor with this id after the last Step or change, or nullptr.
+  const ActorView* FindActor(ActorId id) const;
+
+  /// Adds a controller, started now with a seed drawn from the world's; stepped every tick in
+  /// the order added. Returns it for queries (finished()); the world owns it.
+  Controller& AddController(std::unique_ptr<Controller> controller);
+  /// Stops (a flow removes its actors) and destroys a controller added before.
+  void RemoveController(const Controller& controller);
+
+  /// Holds every link of traffic light `signal_id` in its current state, with link
+  /// `link_index` forced to `state` (kRed, kYellow or kGreen), until ReleaseSignal
+  /// (scenario_runner's TrafficLightFreezer). @throws std::invalid_argument for an unknown
+  /// light, link or kOff.
+  void FreezeSignal(const std::string& signal_id, int link_index, SignalState state);
+  /// Holds the whole light in its current state.
+  void FreezeSignal(const std::string& signal_id);
+  /// Gives a frozen light back to its SUMO program. No effect when not frozen.
+  void ReleaseSignal(const std::string& signal_id);
+  /// The traffic lights of the net, sorted.
+  std::vector<std::string> SignalIds() const;
+
+  // Bench2Drive's BackgroundActivity hooks (scenario-catalogue.md 1.4), on SUMO's traffic.
+  /// SetMaxSpeed: caps every background vehicle at `speed` m/s; 0 lifts the cap.
+  void SetBackgroundMaxSpeed(double speed);
+  /// LeaveSpaceInFront: removes background vehicles ahead of the ego in its lane closer than
+  /// `space` m (bumper to bumper).
+  void LeaveSpaceInFront(double space);
+  /// StopFrontVehicles / StartFrontVehicles (front = true) and the Back variants: holds the
+  /// background vehicles ahead of (behind) the ego on its road, within 100 m, at speed 0.
+  void StopVehicles(bool front, bool stop);
+  /// RemoveRoadLane / ReAddRoadLane: removes the background vehicles on SUMO lane `lane_id`
+  /// and keeps it free of them until reopened.
+  void CloseLaneToBackground(const std::string& lane_id, bool closed);
+  /// HandleJunctionScenario(clear_junction): removes background vehicles within `radius` m of
+  /// `centre`.
+  void ClearBackground(Vec2 centre, double radius);
+  /// HandleJunctionScenario(stop_entries): holds (or releases) the background vehicles within
+  /// `radius` m of `centre` that are not on the ego's road at speed 0.
+  void FreezeEntries(Vec2 centre, double radius, bool frozen);
+  /// SwitchRouteSources: stops (or restarts) topping the background traffic up.
+  void SetBackgroundSpawning(bool on);
+
+  /// One tick: applies `control` to the ego, steps the controllers, mirrors ego and scripted
+  /// actors into SUMO, steps SUMO by one tick, then collects the contacts that began.
   void Step(const VehicleControl& control);
 
   Tick tick() const;
