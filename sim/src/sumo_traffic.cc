@@ -160,6 +160,7 @@ void SumoTraffic::AddEgo(const SumoTrafficParams& params) {
   ego_.length = params.ego_length;
   ego_.pose = params.ego_start;
   ego_.type = type;
+  ego_.route_edges = EdgesAlong(params.ego_route);
   InsertMirrored(&ego_);
 }
 
@@ -180,7 +181,15 @@ void SumoTraffic::InsertMirrored(Mirrored* mirrored) {
   }
   const std::string route =
       "lb_route_" + mirrored->sumo_id + "_" + std::to_string(next_sumo_index_++);
-  libsumo::Route::add(route, {edge});
+  // On its planned route, SUMO gets the rest of it: the ego then announces itself at the links
+  // ahead, and traffic on minor roads yields to it.
+  const auto on_route = std::find(mirrored->route_edges.begin(), mirrored->route_edges.end(), edge);
+  mirrored->on_route = on_route != mirrored->route_edges.end();
+  if (mirrored->on_route) {
+    libsumo::Route::add(route, std::vector<std::string>(on_route, mirrored->route_edges.end()));
+  } else {
+    libsumo::Route::add(route, {edge});
+  }
   libsumo::Vehicle::add(mirrored->sumo_id, route, mirrored->type, "now", lane, pos, "0");
   // SUMO must not drive it: no speed checks, no lane changes of its own.
   libsumo::Vehicle::setSpeedMode(mirrored->sumo_id, 0);
@@ -247,14 +256,25 @@ std::vector<std::string> SumoTraffic::RandomRoute(const std::string& origin) {
   return {origin};
 }
 
-ActorId SumoTraffic::AddTrafficVehicle(const Pose2& pose, double speed) {
+ActorId SumoTraffic::AddTrafficVehicle(const Pose2& pose, double speed, const Vec2* destination) {
   try {
     const Vec2 front = FrontOf(pose, 5.0);
     const libsumo::TraCIRoadPosition road =
         libsumo::Simulation::convertRoad(front.x, front.y, false, "passenger");
     const std::string sumo_id = "lb_traffic_" + std::to_string(next_sumo_index_++);
     const std::string route = "lb_route_" + sumo_id;
-    libsumo::Route::add(route, RandomRoute(road.edgeID));
+    if (destination != nullptr) {
+      const libsumo::TraCIRoadPosition to =
+          libsumo::Simulation::convertRoad(destination->x, destination->y, false, "passenger");
+      const libsumo::TraCIStage stage =
+          libsumo::Simulation::findRoute(road.edgeID, to.edgeID, kDefaultType);
+      if (stage.edges.empty()) {
+        throw std::runtime_error("no route from " + road.edgeID + " to " + to.edgeID);
+      }
+      libsumo::Route::add(route, stage.edges);
+    } else {
+      libsumo::Route::add(route, RandomRoute(road.edgeID));
+    }
     libsumo::Vehicle::add(sumo_id, route, kDefaultType, "now", std::to_string(road.laneIndex),
                           std::to_string(std::max(0.0, road.pos)),
                           std::to_string(std::max(0.0, speed)));
@@ -286,10 +306,51 @@ void SumoTraffic::SpawnBackground() {
   }
 }
 
-void SumoTraffic::PushMirrored(const Mirrored& mirrored) {
+std::vector<std::string> SumoTraffic::EdgesAlong(const std::vector<Vec2>& points) const {
+  constexpr double kSpacing = 5.0;  // m between the points mapped to edges
+  std::vector<std::string> edges;
+  Vec2 last{INFINITY, INFINITY};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec2 p = points[i];
+    if (i + 1 < points.size() && Distance(p, last) < kSpacing) continue;
+    last = p;
+    std::string edge;
+    try {
+      edge = libsumo::Simulation::convertRoad(p.x, p.y, false, "passenger").edgeID;
+    } catch (const libsumo::TraCIException&) {
+      continue;
+    }
+    if (edge.empty() || edge[0] == ':' || (!edges.empty() && edges.back() == edge)) continue;
+    if (edges.empty()) {
+      edges.push_back(edge);
+      continue;
+    }
+    // Fill any edge skipped between two samples with SUMO's own route between them.
+    try {
+      const libsumo::TraCIStage stage =
+          libsumo::Simulation::findRoute(edges.back(), edge, kDefaultType);
+      if (stage.edges.size() < 2) break;
+      edges.insert(edges.end(), stage.edges.begin() + 1, stage.edges.end());
+    } catch (const libsumo::TraCIException&) {
+      break;  // not connected: keep the part that is
+    }
+  }
+  return edges;
+}
+
+void SumoTraffic::PushMirrored(Mirrored& mirrored) {
   const Vec2 front = FrontOf(mirrored.pose, mirrored.length);
-  libsumo::Vehicle::moveToXY(mirrored.sumo_id, "", -1, front.x, front.y,
-                             ToSumoAngle(mirrored.pose.heading), /*keepRoute=*/2);
+  if (mirrored.on_route) {
+    libsumo::Vehicle::moveToXY(mirrored.sumo_id, "", -1, front.x, front.y,
+                               ToSumoAngle(mirrored.pose.heading), /*keepRoute=*/1);
+    const libsumo::TraCIPosition placed = libsumo::Vehicle::getPosition(mirrored.sumo_id);
+    // Off its route (it left the planned path): anywhere, and SUMO forgets the route.
+    mirrored.on_route = Distance(Vec2{placed.x, placed.y}, front) < 1.0;
+  }
+  if (!mirrored.on_route) {
+    libsumo::Vehicle::moveToXY(mirrored.sumo_id, "", -1, front.x, front.y,
+                               ToSumoAngle(mirrored.pose.heading), /*keepRoute=*/2);
+  }
   // SUMO has no reverse: a reversing actor is a standing one to the traffic.
   libsumo::Vehicle::setSpeed(mirrored.sumo_id, std::max(0.0, mirrored.speed));
 }
@@ -297,7 +358,7 @@ void SumoTraffic::PushMirrored(const Mirrored& mirrored) {
 void SumoTraffic::Step() {
   try {
     PushMirrored(ego_);
-    for (const auto& [id, mirrored] : mirrored_) PushMirrored(mirrored);
+    for (auto& [id, mirrored] : mirrored_) PushMirrored(mirrored);
     libsumo::Simulation::step();
     ReadActors();
     RemoveFromClosedLanes();

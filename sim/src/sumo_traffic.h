@@ -27,6 +27,7 @@ struct SumoTrafficParams {
   Pose2 ego_start;                ///< Box centre.
   double ego_length{4.89};        ///< m.
   double ego_width{2.12};         ///< m.
+  std::vector<Vec2> ego_route;    ///< Optional planned path of the ego, in driving order.
 };
 
 /// The libsumo bridge: SUMO in process, in lockstep with the World. The only file that knows
@@ -50,7 +51,8 @@ class SumoTraffic {
 
   /// Adds a SUMO-driven vehicle at the lane nearest `pose` (box centre), with a seeded random
   /// route from there. It is not replaced when it arrives.
-  ActorId AddTrafficVehicle(const Pose2& pose, double speed);
+  /// With `destination`: SUMO's fastest route to the lane nearest it.
+  ActorId AddTrafficVehicle(const Pose2& pose, double speed, const Vec2* destination = nullptr);
 
   /// Pushes the mirrored poses, steps SUMO one tick, reads the traffic back and tops the
   /// background up. @throws std::runtime_error with SUMO's message when SUMO fails.
@@ -90,6 +92,8 @@ class SumoTraffic {
     Pose2 pose;
     double length{0.0};
     double speed{0.0};
+    std::vector<std::string> route_edges;  ///< The planned route's edges, when known.
+    bool on_route{false};                  ///< Moved along route_edges (keepRoute=1).
   };
   struct Driven {
     std::string sumo_id;
@@ -104,9 +108,10 @@ class SumoTraffic {
   void InsertMirrored(Mirrored* mirrored);
   void SpawnBackground();
   std::vector<std::string> RandomRoute(const std::string& origin);
-  void PushMirrored(const Mirrored& mirrored);
+  void PushMirrored(Mirrored& mirrored);
   void ReadActors();
   void RemoveFromClosedLanes();
+  std::vector<std::string> EdgesAlong(const std::vector<Vec2>& points) const;
 
   std::function<ActorId()> allocate_id_;
   RandomStream random_;

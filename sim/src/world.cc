@@ -60,7 +60,7 @@ struct World::Impl final : ControllerContext {
         contacts(params.ego_start.position),
         traffic(SumoTrafficParams{params.net_file, params.seed, params.background_vehicles,
                                   params.background_radius, params.ego_start, params.ego.length,
-                                  params.ego.width},
+                                  params.ego.width, params.ego_route},
                 [this] { return ActorId{next_actor_id++}; }) {}
 
   /// A scripted actor: its body pose and size, and the view (footprint with an open door).
@@ -253,6 +253,10 @@ void World::RemoveActor(ActorId id) { impl_->Remove(id); }
 
 ActorId World::AddTrafficVehicle(const Pose2& pose, double speed) {
   return impl_->traffic.AddTrafficVehicle(pose, speed);
+}
+
+ActorId World::AddTrafficVehicle(const Pose2& pose, double speed, Vec2 destination) {
+  return impl_->traffic.AddTrafficVehicle(pose, speed, &destination);
 }
 
 Controller& World::AddController(std::unique_ptr<Controller> controller) {

@@ -34,7 +34,7 @@ target_include_directories(sim_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
 
 # Integration tests: the World with real libsumo on the fixture nets.
 loopbench_add_test(sim_world_test
-  SOURCES world_test.cc
+  SOURCES world_test.cc actors_test.cc
   DEPS loopbench::sim
   LABEL integration)
 target_compile_definitions(sim_world_test PRIVATE SIM_TEST_NET_DIR="${SIM_TEST_NET_DIR}")

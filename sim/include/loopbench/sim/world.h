@@ -26,6 +26,9 @@ struct WorldParams {
   EgoModelParams ego;
   int background_vehicles{0};     ///< SUMO vehicles kept alive on the net.
   double background_radius{0.0};  ///< m; > 0 spawns background only within it of ego_start.
+  /// Optional: the ego's planned path (e.g. the dense route's positions). SUMO then knows the
+  /// links the ego will take, and traffic on minor roads yields to it at junctions.
+  std::vector<Vec2> ego_route;
 };
 
 /// A scripted actor the scenario drives pose by pose (it is mirrored into SUMO each tick).
@@ -58,6 +61,9 @@ class World {
   /// traffic it is not replaced when it arrives. Takes effect in the next Step.
   /// @throws std::runtime_error when no lane is near `pose`.
   ActorId AddTrafficVehicle(const Pose2& pose, double speed);
+  /// The same with SUMO's fastest route to the lane nearest `destination` instead of a random
+  /// one. @throws std::runtime_error when no lane is near either or no route joins them.
+  ActorId AddTrafficVehicle(const Pose2& pose, double speed, Vec2 destination);
 
   /// Adds a scripted actor or prop (any ActorSubtype) whose pose the caller or a controller
   /// sets each tick. It is mirrored into SUMO so that traffic reacts to it; background vehicles
