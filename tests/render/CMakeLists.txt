@@ -4,3 +4,6 @@ target_include_directories(render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(render_test PRIVATE ${OpenCV_LIBS})
 add_dependencies(render_test loopbench_towns)
 target_include_directories(render_test PRIVATE ${CMAKE_SOURCE_DIR}/render/src)
+loopbench_add_test(render_camera_test SOURCES camera_test.cc
+  DEPS loopbench::render loopbench::routes LABEL unit)
+add_dependencies(render_camera_test loopbench_towns)

@@ -1,0 +1,538 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include "loopbench/render/camera_renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "loopbench/common/error.h"
+
+#include "gl_headers.h"
+#include "scene_geometry.h"
+
+namespace loopbench::render {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kNear = 0.25;   // m; cameras sit on the roof, nothing nearer matters.
+constexpr double kFar = 1000.0;  // m; CARLA's depth camera saturates at 1000 m too.
+
+using Mat4 = std::array<double, 16>;  // row-major
+
+Mat4 Multiply(const Mat4& a, const Mat4& b) {
+  Mat4 m{};
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      double sum = 0.0;
+      for (int k = 0; k < 4; ++k)
+        sum += a[static_cast<std::size_t>(r * 4 + k)] * b[static_cast<std::size_t>(k * 4 + c)];
+      m[static_cast<std::size_t>(r * 4 + c)] = sum;
+    }
+  }
+  return m;
+}
+
+// Where one camera is and what it sees, in the world frame.
+struct View {
+  Point3 eye;
+  Mat4 view_projection{};
+  std::array<std::array<double, 4>, 6> planes{};  // a x + b y + c z + d >= 0 inside
+};
+
+View MakeView(const EgoState& ego, const CameraSpec& camera) {
+  const double yaw = ego.pose.heading - camera.yaw * kDegree;  // CARLA yaw turns clockwise
+  const double pitch = camera.pitch * kDegree;
+  const double roll = camera.roll * kDegree;
+  const Vec2 at = ego.pose.ToWorld({camera.x, -camera.y});
+  const Point3 forward{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                       std::sin(pitch)};
+  const Point3 right0{std::sin(yaw), -std::cos(yaw), 0.0};
+  const Point3 up0{right0.y * forward.z - right0.z * forward.y,
+                   right0.z * forward.x - right0.x * forward.z,
+                   right0.x * forward.y - right0.y * forward.x};
+  const double cr = std::cos(roll), sr = std::sin(roll);
+  const Point3 right{cr * right0.x + sr * up0.x, cr * right0.y + sr * up0.y,
+                     cr * right0.z + sr * up0.z};
+  const Point3 up{cr * up0.x - sr * right0.x, cr * up0.y - sr * right0.y,
+                  cr * up0.z - sr * right0.z};
+  View view;
+  view.eye = {at.x, at.y, camera.z};
+  const Point3& e = view.eye;
+  auto dot = [](Point3 a, Point3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  const Mat4 look{
+      right.x,    right.y,    right.z,    -dot(right, e),  up.x, up.y, up.z, -dot(up, e),
+      -forward.x, -forward.y, -forward.z, dot(forward, e), 0.0,  0.0,  0.0,  1.0};
+  const double focal = camera.width / (2.0 * std::tan(0.5 * camera.fov * kDegree));
+  // Rows are flipped (-2f/H) so that GL's first row, the one glReadPixels returns first, is
+  // the image's top row, as CARLA's buffers are.
+  const Mat4 projection{2.0 * focal / camera.width,
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                        -2.0 * focal / camera.height,
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                        -(kFar + kNear) / (kFar - kNear),
+                        -2.0 * kFar * kNear / (kFar - kNear),
+                        0.0,
+                        0.0,
+                        -1.0,
+                        0.0};
+  view.view_projection = Multiply(projection, look);
+  const Mat4& m = view.view_projection;
+  for (int i = 0; i < 3; ++i) {
+    for (int sign = 0; sign < 2; ++sign) {
+      auto& plane = view.planes[static_cast<std::size_t>(2 * i + sign)];
+      for (int c = 0; c < 4; ++c) {
+        const double row_w = m[static_cast<std::size_t>(12 + c)];
+        const double row_i = m[static_cast<std::size_t>(4 * i + c)];
+        plane[static_cast<std::size_t>(c)] = sign == 0 ? row_w + row_i : row_w - row_i;
+      }
+    }
+  }
+  return view;
+}
+
+bool Visible(const View& view, const detail::Bounds& b, double max_distance) {
+  if (b.empty()) return false;
+  for (const auto& plane : view.planes) {
+    const double x = plane[0] >= 0.0 ? b.max[0] : b.min[0];
+    const double y = plane[1] >= 0.0 ? b.max[1] : b.min[1];
+    const double z = plane[2] >= 0.0 ? b.max[2] : b.min[2];
+    if (plane[0] * x + plane[1] * y + plane[2] * z + plane[3] < 0.0) return false;
+  }
+  const double dx = std::max({b.min[0] - view.eye.x, 0.0, view.eye.x - b.max[0]});
+  const double dy = std::max({b.min[1] - view.eye.y, 0.0, view.eye.y - b.max[1]});
+  return dx * dx + dy * dy <= max_distance * max_distance;
+}
+
+double CentreDistance2(const View& view, const detail::Bounds& b) {
+  const double dx = 0.5 * (b.min[0] + b.max[0]) - view.eye.x;
+  const double dy = 0.5 * (b.min[1] + b.max[1]) - view.eye.y;
+  return dx * dx + dy * dy;
+}
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_colour;
+layout(location = 3) in float a_semantic;
+uniform mat4 u_view_projection;
+uniform vec3 u_eye;
+uniform vec3 u_sun_direction;
+uniform vec3 u_sun_colour;
+uniform vec3 u_ambient;
+uniform vec3 u_fog_colour;
+uniform vec3 u_sky_reflection;
+uniform float u_fog_density;
+uniform float u_night;
+uniform float u_wetness;
+out vec3 v_colour;
+flat out float v_semantic;
+void main() {
+  vec4 clip = u_view_projection * vec4(a_position, 1.0);
+  float shading = a_colour.a;
+  if (shading > 0.9) clip.z = clip.w;  // the sky sits on the far plane
+  gl_Position = clip;
+  v_semantic = a_semantic;
+  vec3 albedo = a_colour.rgb;
+  if (shading > 0.9) { v_colour = albedo; return; }
+  vec3 c;
+  if (shading > 0.2 && shading < 0.3) {
+    c = albedo;
+  } else {
+    float diffuse = max(dot(a_normal, u_sun_direction), 0.0);
+    c = albedo * (u_ambient + u_sun_colour * diffuse);
+    if (shading > 0.4 && shading < 0.6) c = mix(c, albedo, u_night);
+    if (shading > 0.7) c = mix(c, vec3(0.95, 0.78, 0.45), u_night);
+  }
+  vec3 to_eye = u_eye - a_position;
+  float d = length(to_eye);
+  if (a_semantic == 1.0 || a_semantic == 24.0) {
+    // Wet roads: darker, and they reflect the sky at grazing angles.
+    float grazing = 1.0 - clamp(to_eye.z / max(d, 0.001), 0.0, 1.0);
+    float fresnel = grazing * grazing * grazing * grazing;
+    c = mix(c * (1.0 - 0.45 * u_wetness), u_sky_reflection, 0.6 * u_wetness * fresnel);
+  }
+  v_colour = mix(c, u_fog_colour, 1.0 - exp(-u_fog_density * d));
+}
+)";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 v_colour;
+flat in float v_semantic;
+uniform int u_semantic;
+out vec4 frag;
+void main() {
+  frag = u_semantic != 0 ? vec4(v_semantic / 255.0, 0.0, 0.0, 1.0) : vec4(v_colour, 1.0);
+}
+)";
+
+[[noreturn]] void GlFailure(const std::string& what) {
+  throw std::runtime_error("camera renderer (OSMesa/llvmpipe): " + what);
+}
+
+GLuint Compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == 0) {
+    char log[2048] = {};
+    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
+    GlFailure(std::string("shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+void SetUpAttributes() {
+  const auto stride = static_cast<GLsizei>(sizeof(detail::Vertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(detail::Vertex, nx)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                        reinterpret_cast<const void*>(offsetof(detail::Vertex, r)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(detail::Vertex, semantic)));
+}
+
+}  // namespace
+
+struct CameraRenderer::Impl {
+  CameraRendererOptions options;
+  std::vector<CameraSpec> rig;
+  OSMesaContext context{nullptr};
+  std::vector<std::uint8_t> default_buffer = std::vector<std::uint8_t>(4 * 16 * 16);
+  GLuint program{0};
+  GLuint static_vao{0}, static_vbo{0};
+  GLuint dynamic_vao{0}, dynamic_vbo{0};
+  GLuint framebuffer{0}, colour_buffer{0}, depth_buffer{0};
+  int fb_width{0}, fb_height{0};
+  detail::StaticScene scene;
+  detail::DynamicScene dynamic;
+  std::vector<detail::Vertex> sky;
+  std::vector<float> depth_scratch;
+  struct Uniforms {
+    GLint view_projection, eye, sun_direction, sun_colour, ambient, fog_colour, sky_reflection,
+        fog_density, night, wetness, semantic;
+  } u{};
+
+  void MakeCurrent() {
+    if (OSMesaGetCurrentContext() == context) return;
+    if (OSMesaMakeCurrent(context, default_buffer.data(), GL_UNSIGNED_BYTE, 16, 16) == GL_FALSE) {
+      GlFailure("OSMesaMakeCurrent failed");
+    }
+  }
+
+  void EnsureFramebuffer(int width, int height) {
+    if (width <= fb_width && height <= fb_height) return;
+    fb_width = std::max(width, fb_width);
+    fb_height = std::max(height, fb_height);
+    if (framebuffer == 0) glGenFramebuffers(1, &framebuffer);
+    if (colour_buffer == 0) glGenRenderbuffers(1, &colour_buffer);
+    if (depth_buffer == 0) glGenRenderbuffers(1, &depth_buffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_buffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, fb_width, fb_height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_buffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, fb_width, fb_height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      GlFailure("the " + std::to_string(fb_width) + "x" + std::to_string(fb_height) +
+                " framebuffer is incomplete");
+    }
+  }
+
+  void SetLighting(const detail::Lighting& light) {
+    glUniform3fv(u.sun_direction, 1, light.sun_direction.data());
+    glUniform3fv(u.sun_colour, 1, light.sun_colour.data());
+    glUniform3fv(u.ambient, 1, light.ambient.data());
+    glUniform3fv(u.fog_colour, 1, light.fog_colour.data());
+    glUniform3fv(u.sky_reflection, 1, light.sky_reflection.data());
+    glUniform1f(u.fog_density, light.fog_density);
+    glUniform1f(u.night, light.night);
+    glUniform1f(u.wetness, light.wetness);
+  }
+
+  void SetView(const View& view) {
+    // GL wants column-major: the transpose of our row-major matrix.
+    float m[16];
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        m[c * 4 + r] =
+            static_cast<float>(view.view_projection[static_cast<std::size_t>(r * 4 + c)]);
+      }
+    }
+    glUniformMatrix4fv(u.view_projection, 1, GL_FALSE, m);
+    glUniform3f(u.eye, static_cast<float>(view.eye.x), static_cast<float>(view.eye.y),
+                static_cast<float>(view.eye.z));
+  }
+
+  // Draws the visible objects and tiles, nearest first so that the depth test rejects most
+  // hidden fragments before shading.
+  void DrawScene(const View& view, std::size_t sky_first, bool with_sky) {
+    std::vector<std::pair<double, const detail::DrawRange*>> visible;
+    for (const detail::DrawRange& object : dynamic.objects) {
+      if (Visible(view, object.bounds, options.max_view_distance)) {
+        visible.emplace_back(CentreDistance2(view, object.bounds), &object);
+      }
+    }
+    std::stable_sort(visible.begin(), visible.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    glBindVertexArray(dynamic_vao);
+    for (const auto& [distance, range] : visible) {
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(range->first),
+                   static_cast<GLsizei>(range->count));
+    }
+    visible.clear();
+    for (const detail::DrawRange& tile : scene.tiles) {
+      if (Visible(view, tile.bounds, options.max_view_distance)) {
+        visible.emplace_back(CentreDistance2(view, tile.bounds), &tile);
+      }
+    }
+    std::stable_sort(visible.begin(), visible.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    glBindVertexArray(static_vao);
+    for (const auto& [distance, range] : visible) {
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(range->first),
+                   static_cast<GLsizei>(range->count));
+    }
+    if (with_sky) {
+      glBindVertexArray(dynamic_vao);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(sky_first), static_cast<GLsizei>(sky.size()));
+      if (dynamic.rain.count > 0) {
+        glDepthMask(GL_FALSE);
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(dynamic.rain.first),
+                     static_cast<GLsizei>(dynamic.rain.count));
+        glDepthMask(GL_TRUE);
+      }
+    }
+  }
+
+  CameraImage Start(const CameraSpec& camera) const {
+    CameraImage image;
+    image.id = camera.id;
+    image.width = camera.width;
+    image.height = camera.height;
+    CameraIntrinsics(camera, image.intrinsics);
+    CameraExtrinsics(camera, image.extrinsics);
+    return image;
+  }
+
+  void ReadColour(CameraImage& image) {
+    image.bgra.resize(static_cast<std::size_t>(image.width) *
+                      static_cast<std::size_t>(image.height) * 4);
+    glReadPixels(0, 0, image.width, image.height, GL_BGRA, GL_UNSIGNED_BYTE, image.bgra.data());
+  }
+};
+
+CameraRenderer::CameraRenderer(const routes::RoadNetwork& network,
+                               const CameraRendererOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = options;
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_BGRA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
+  m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (m.context == nullptr) {
+    GlFailure(
+        "OSMesaCreateContextAttribs could not create an OpenGL 3.3 core context; no camera "
+        "images can be rendered (is Mesa's libosmesa6 with llvmpipe installed?)");
+  }
+  m.MakeCurrent();
+  const GLuint vertex = Compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fragment = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  m.program = glCreateProgram();
+  glAttachShader(m.program, vertex);
+  glAttachShader(m.program, fragment);
+  glLinkProgram(m.program);
+  GLint linked = 0;
+  glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
+  if (linked == 0) GlFailure("shader program does not link");
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  m.u = {glGetUniformLocation(m.program, "u_view_projection"),
+         glGetUniformLocation(m.program, "u_eye"),
+         glGetUniformLocation(m.program, "u_sun_direction"),
+         glGetUniformLocation(m.program, "u_sun_colour"),
+         glGetUniformLocation(m.program, "u_ambient"),
+         glGetUniformLocation(m.program, "u_fog_colour"),
+         glGetUniformLocation(m.program, "u_sky_reflection"),
+         glGetUniformLocation(m.program, "u_fog_density"),
+         glGetUniformLocation(m.program, "u_night"),
+         glGetUniformLocation(m.program, "u_wetness"),
+         glGetUniformLocation(m.program, "u_semantic")};
+
+  m.scene = detail::BuildStaticScene(network, options.seed);
+  glGenVertexArrays(1, &m.static_vao);
+  glGenBuffers(1, &m.static_vbo);
+  glBindVertexArray(m.static_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.static_vbo);
+  glBufferData(GL_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(m.scene.vertices.size() * sizeof(detail::Vertex)),
+               m.scene.vertices.data(), GL_STATIC_DRAW);
+  SetUpAttributes();
+  glGenVertexArrays(1, &m.dynamic_vao);
+  glGenBuffers(1, &m.dynamic_vbo);
+  glBindVertexArray(m.dynamic_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
+  SetUpAttributes();
+  glBindVertexArray(0);
+  if (glGetError() != GL_NO_ERROR) GlFailure("setting up the vertex buffers failed");
+}
+
+CameraRenderer::~CameraRenderer() {
+  if (impl_ == nullptr || impl_->context == nullptr) return;
+  OSMesaDestroyContext(impl_->context);
+}
+
+void CameraRenderer::SetRig(const std::vector<CameraSpec>& rig) {
+  CheckRig(rig, impl_->options);
+  impl_->rig = rig;
+}
+
+const std::vector<CameraSpec>& CameraRenderer::rig() const { return impl_->rig; }
+
+std::vector<CameraImage> CameraRenderer::Render(const SceneSnapshot& snapshot) {
+  if (impl_->rig.empty()) {
+    throw InputError("sensor request", "cameras", "no rig set (call SetRig first)");
+  }
+  return Render(snapshot, impl_->rig);
+}
+
+std::vector<CameraImage> CameraRenderer::Render(const SceneSnapshot& snapshot,
+                                                const std::vector<CameraSpec>& rig) {
+  CheckRig(rig, impl_->options);
+  Impl& m = *impl_;
+  m.MakeCurrent();
+  int width = 0, height = 0;
+  for (const CameraSpec& camera : rig) {
+    width = std::max(width, camera.width);
+    height = std::max(height, camera.height);
+  }
+  m.EnsureFramebuffer(width, height);
+
+  // Per-frame geometry: objects, then the sky around the ego, in one stream buffer.
+  detail::BuildDynamicScene(snapshot, m.dynamic);
+  m.sky.clear();
+  detail::BuildSky(snapshot.weather,
+                   {snapshot.ego.pose.position.x, snapshot.ego.pose.position.y, 0.0}, m.sky);
+  const std::size_t sky_first = m.dynamic.vertices.size();
+  m.dynamic.vertices.insert(m.dynamic.vertices.end(), m.sky.begin(), m.sky.end());
+  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
+  glBufferData(GL_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(m.dynamic.vertices.size() * sizeof(detail::Vertex)),
+               m.dynamic.vertices.data(), GL_STREAM_DRAW);
+
+  const detail::Lighting light = detail::LightingFor(snapshot.weather);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.framebuffer);
+  glUseProgram(m.program);
+  m.SetLighting(light);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_DITHER);
+  glEnable(GL_SCISSOR_TEST);
+
+  std::vector<CameraImage> images;
+  images.reserve(rig.size());
+  for (const CameraSpec& camera : rig) {
+    CameraImage image = m.Start(camera);
+    const View view = MakeView(snapshot.ego, camera);
+    glViewport(0, 0, camera.width, camera.height);
+    glScissor(0, 0, camera.width, camera.height);  // glClear ignores the viewport
+    m.SetView(view);
+    glUniform1i(m.u.semantic, 0);
+    glClearColor(light.fog_colour[0], light.fog_colour[1], light.fog_colour[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m.DrawScene(view, sky_first, true);
+    m.ReadColour(image);
+    const std::size_t pixels =
+        static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
+    if (camera.depth) {
+      m.depth_scratch.resize(pixels);
+      glReadPixels(0, 0, camera.width, camera.height, GL_DEPTH_COMPONENT, GL_FLOAT,
+                   m.depth_scratch.data());
+      image.depth.resize(pixels);
+      for (std::size_t i = 0; i < pixels; ++i) {
+        const double ndc = 2.0 * m.depth_scratch[i] - 1.0;
+        const double z = 2.0 * kFar * kNear / (kFar + kNear - ndc * (kFar - kNear));
+        image.depth[i] = static_cast<float>(std::min(z, kFar));
+      }
+    }
+    if (camera.semantic) {
+      glUniform1i(m.u.semantic, 1);
+      const float sky_id = static_cast<float>(SemanticClass::kSky) / 255.0f;
+      glClearColor(sky_id, 0.0f, 0.0f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      m.DrawScene(view, sky_first, false);
+      image.semantic.resize(pixels);
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_UNSIGNED_BYTE,
+                   image.semantic.data());
+      glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    }
+    images.push_back(std::move(image));
+  }
+  if (glGetError() != GL_NO_ERROR) GlFailure("a GL call failed while rendering");
+  return images;
+}
+
+std::vector<CameraImage> CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig) {
+  CheckRig(rig, impl_->options);
+  Impl& m = *impl_;
+  m.MakeCurrent();
+  int width = 0, height = 0;
+  for (const CameraSpec& camera : rig) {
+    width = std::max(width, camera.width);
+    height = std::max(height, camera.height);
+  }
+  m.EnsureFramebuffer(width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.framebuffer);
+  glEnable(GL_SCISSOR_TEST);
+  std::vector<CameraImage> images;
+  for (const CameraSpec& camera : rig) {
+    CameraImage image = m.Start(camera);
+    glViewport(0, 0, camera.width, camera.height);
+    glScissor(0, 0, camera.width, camera.height);
+    glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m.ReadColour(image);
+    images.push_back(std::move(image));
+  }
+  return images;
+}
+
+std::size_t CameraRenderer::static_triangle_count() const {
+  return impl_->scene.vertices.size() / 3;
+}
+
+}  // namespace loopbench::render

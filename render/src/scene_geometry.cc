@@ -1,0 +1,971 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include "scene_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "loopbench/common/random.h"
+
+namespace loopbench::render::detail {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTileSize = 40.0;       // m, the static scene's culling unit.
+constexpr double kMaxSegment = 8.0;      // m, long edges are split (culling, per-vertex fog).
+constexpr double kGroundMargin = 250.0;  // m of terrain around the network.
+constexpr double kGroundZ = -0.10;       // m, below the road so far depth cannot fight.
+constexpr double kMarkingZ = 0.03;       // m above the road.
+constexpr double kKerbHeight = 0.15;     // m.
+constexpr double kLineWidth = 0.15;      // m, painted lines.
+constexpr double kDash = 3.0;            // m painted, then
+constexpr double kDashGap = 6.0;         // m not.
+
+// Materials, sRGB.
+constexpr Rgb kAsphalt{68, 68, 70};
+constexpr Rgb kOtherLaneAsphalt{84, 82, 80};
+constexpr Rgb kSidewalkGrey{150, 148, 142};
+constexpr Rgb kKerbGrey{175, 172, 165};
+constexpr Rgb kGrass{86, 108, 60};
+constexpr Rgb kWhitePaint{225, 225, 220};
+constexpr Rgb kYellowPaint{220, 180, 40};
+constexpr Rgb kGlass{38, 48, 60};
+constexpr Rgb kTyre{24, 24, 26};
+constexpr Rgb kPoleGrey{95, 98, 100};
+constexpr Rgb kHousing{30, 32, 30};
+constexpr Rgb kLampOff{45, 45, 42};
+
+Point3 P(Vec2 v, double z) { return {v.x, v.y, z}; }
+
+Point3 Normalised(Point3 v) {
+  const double n = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  if (n <= 0.0) return {0.0, 0.0, 1.0};
+  return {v.x / n, v.y / n, v.z / n};
+}
+
+Point3 CrossP(Point3 a, Point3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+Point3 Sub(Point3 a, Point3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+// Splits segments longer than kMaxSegment.
+std::vector<Vec2> Densify(const std::vector<Vec2>& line) {
+  std::vector<Vec2> out;
+  if (line.empty()) return out;
+  out.push_back(line.front());
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Vec2 a = line[i - 1];
+    const Vec2 b = line[i];
+    const double length = Distance(a, b);
+    if (length < 1e-6) continue;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length / kMaxSegment)));
+    for (int k = 1; k <= pieces; ++k)
+      out.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+  }
+  return out;
+}
+
+// Left normals at each vertex of a polyline, mitred (length grows at bends, capped).
+std::vector<Vec2> MitredNormals(const std::vector<Vec2>& line) {
+  std::vector<Vec2> normals(line.size());
+  const std::size_t n = line.size();
+  auto segment_normal = [&](std::size_t i) {
+    const Vec2 d = line[i + 1] - line[i];
+    const double length = Norm(d);
+    return length > 0.0 ? LeftNormal(d * (1.0 / length)) : Vec2{0.0, 0.0};
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0) {
+      normals[i] = segment_normal(0);
+    } else if (i == n - 1) {
+      normals[i] = segment_normal(n - 2);
+    } else {
+      const Vec2 a = segment_normal(i - 1);
+      const Vec2 b = segment_normal(i);
+      Vec2 m = a + b;
+      const double length = Norm(m);
+      if (length < 1e-6) {
+        normals[i] = b;
+        continue;
+      }
+      m = m * (1.0 / length);
+      const double cosine = std::max(Dot(m, b), 0.5);  // cap the mitre at 2x
+      normals[i] = m * (1.0 / cosine);
+    }
+  }
+  return normals;
+}
+
+// The pose at arc length s along a polyline.
+Pose2 PoseAt(const std::vector<Vec2>& line, double s) {
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Vec2 d = line[i] - line[i - 1];
+    const double length = Norm(d);
+    if (s <= length || i + 1 == line.size()) {
+      const double t = length > 0.0 ? std::clamp(s / length, 0.0, 1.0) : 0.0;
+      return {line[i - 1] + d * t, std::atan2(d.y, d.x)};
+    }
+    s -= length;
+  }
+  return {line.empty() ? Vec2{} : line.front(), 0.0};
+}
+
+double PolylineLength(const std::vector<Vec2>& line) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < line.size(); ++i) total += Distance(line[i - 1], line[i]);
+  return total;
+}
+
+// The part of a polyline between arc lengths s0 and s1.
+std::vector<Vec2> SubLine(const std::vector<Vec2>& line, double s0, double s1) {
+  std::vector<Vec2> out;
+  out.push_back(PoseAt(line, s0).position);
+  double s = 0.0;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    s += Distance(line[i - 1], line[i]);
+    if (s > s0 && s < s1) out.push_back(line[i]);
+  }
+  out.push_back(PoseAt(line, s1).position);
+  return out;
+}
+
+std::vector<Vec2> ConvexHull(std::vector<Vec2> points) {
+  std::sort(points.begin(), points.end(),
+            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (points.size() < 3) return points;
+  std::vector<Vec2> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const Vec2 p : points) {
+    while (k >= 2 && Cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    const Vec2 p = points[i];
+    while (k >= lower && Cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+double SignedArea(const std::vector<Vec2>& polygon) {
+  double area = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    area += Cross(polygon[i], polygon[(i + 1) % polygon.size()]);
+  }
+  return 0.5 * area;
+}
+
+// A rectangle on the ground, for building placement.
+struct Footprint {
+  Pose2 pose;
+  double length{0.0};
+  double width{0.0};
+  bool Contains(Vec2 p) const {
+    const Vec2 local = pose.ToLocal(p);
+    return std::abs(local.x) <= 0.5 * length && std::abs(local.y) <= 0.5 * width;
+  }
+  std::vector<Vec2> Samples(double step) const {
+    std::vector<Vec2> out;
+    const int nx = std::max(1, static_cast<int>(std::ceil(length / step)));
+    const int ny = std::max(1, static_cast<int>(std::ceil(width / step)));
+    for (int i = 0; i <= nx; ++i) {
+      for (int j = 0; j <= ny; ++j) {
+        out.push_back(pose.ToWorld({(static_cast<double>(i) / nx - 0.5) * length,
+                                    (static_cast<double>(j) / ny - 0.5) * width}));
+      }
+    }
+    return out;
+  }
+};
+
+Rgb Pick(RandomStream& random, std::initializer_list<Rgb> colours) {
+  const auto i = random.UniformInt(0, static_cast<std::int64_t>(colours.size()) - 1);
+  return *(colours.begin() + i);
+}
+
+Rgb Scaled(Rgb c, double f) {
+  auto s = [f](std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround(v * f), 0L, 255L));
+  };
+  return {s(c.r), s(c.g), s(c.b)};
+}
+
+// Layers: drawn in this order inside a tile, nearest-first for early depth rejection.
+enum Layer { kObjects, kMarkings, kSidewalks, kRoads, kGround, kLayerCount };
+
+class StaticBuilder {
+ public:
+  StaticBuilder(const routes::RoadNetwork& network, std::uint64_t seed)
+      : network_(network), random_(MixSeed(seed, "town dressing")) {}
+
+  StaticScene Build() {
+    Roads();
+    Junctions();
+    Sidewalks();
+    Markings();
+    Buildings();
+    StreetFurniture();
+    Ground();
+    return Tiled();
+  }
+
+ private:
+  MeshBuilder& At(Layer layer) { return layers_[layer]; }
+
+  void Roads() {
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (lane.shape.size() < 2) continue;
+      const std::vector<Vec2> line = Densify(lane.shape);
+      const double half = 0.5 * lane.width;
+      MeshBuilder& mesh = At(kRoads);
+      if (lane.type == routes::LaneType::kDriving) {
+        mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
+        mesh.Ribbon(line, half, -half, 0.0);
+      } else if (lane.crossing) {
+        mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
+        mesh.Ribbon(line, half, -half, 0.0);
+        // Zebra bars, 0.5 m wide with 0.5 m gaps across the road.
+        MeshBuilder& paint = At(kMarkings);
+        paint.SetMaterial(kWhitePaint, SemanticClass::kRoadLine);
+        const double length = PolylineLength(lane.shape);
+        for (double s = 0.6; s + 0.5 < length - 0.4; s += 1.0) {
+          paint.Ribbon(SubLine(lane.shape, s, s + 0.5), half - 0.2, -(half - 0.2), kMarkingZ);
+        }
+      } else if (lane.type == routes::LaneType::kBike || lane.type == routes::LaneType::kParking ||
+                 lane.type == routes::LaneType::kShoulder) {
+        mesh.SetMaterial(kOtherLaneAsphalt, SemanticClass::kRoad);
+        mesh.Ribbon(line, half, -half, 0.0);
+      }
+    }
+  }
+
+  // Junction areas: the convex hull of each junction's internal driving lanes.
+  void Junctions() {
+    std::map<std::string, std::vector<Vec2>> corners;
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (!lane.internal || lane.type != routes::LaneType::kDriving || lane.shape.size() < 2) {
+        continue;
+      }
+      // Internal edge ids are ":<junction>_<n>".
+      const std::size_t underscore = lane.edge_id.rfind('_');
+      const std::string junction = lane.edge_id.substr(1, underscore - 1);
+      const std::vector<Vec2> normals = MitredNormals(lane.shape);
+      for (std::size_t i = 0; i < lane.shape.size(); ++i) {
+        corners[junction].push_back(lane.shape[i] + normals[i] * (0.5 * lane.width));
+        corners[junction].push_back(lane.shape[i] - normals[i] * (0.5 * lane.width));
+      }
+    }
+    MeshBuilder& mesh = At(kRoads);
+    mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
+    for (auto& [junction, points] : corners) {
+      const std::vector<Vec2> hull = ConvexHull(points);
+      if (hull.size() >= 3) mesh.Polygon(hull, -0.005);
+    }
+  }
+
+  void Sidewalks() {
+    MeshBuilder& mesh = At(kSidewalks);
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (lane.shape.size() < 2) continue;
+      if (lane.type == routes::LaneType::kSidewalk) {
+        const std::vector<Vec2> line = Densify(lane.shape);
+        const double half = 0.5 * lane.width;
+        mesh.SetMaterial(kSidewalkGrey, SemanticClass::kSidewalk);
+        mesh.Ribbon(line, half, -half, kKerbHeight);
+        mesh.SetMaterial(kKerbGrey, SemanticClass::kSidewalk);
+        mesh.Curtain(line, half, 0.0, kKerbHeight);
+        mesh.Curtain(line, -half, 0.0, kKerbHeight);
+      } else if (lane.walking_area && lane.shape.size() >= 3) {
+        std::vector<Vec2> outline = lane.shape;
+        if (SignedArea(outline) < 0.0) std::reverse(outline.begin(), outline.end());
+        mesh.SetMaterial(kSidewalkGrey, SemanticClass::kSidewalk);
+        mesh.Polygon(outline, kKerbHeight);
+        // Counter-clockwise outline: the outside is to the right of each edge.
+        outline.push_back(outline.front());
+        mesh.SetMaterial(kKerbGrey, SemanticClass::kSidewalk);
+        mesh.Curtain(outline, 0.0, 0.0, kKerbHeight);
+      }
+    }
+  }
+
+  // The lane that lies just beyond `point` runs the other way: a centre line.
+  bool OppositeTrafficAt(Vec2 point, double heading, const std::string& edge_id) const {
+    const auto nearest = network_.NearestLane({point, heading}, routes::LaneType::kDriving);
+    if (!nearest) return false;
+    const routes::Lane& other = network_.lanes()[static_cast<std::size_t>(nearest->lane)];
+    return other.edge_id != edge_id && nearest->distance < 0.5 * other.width &&
+           std::abs(nearest->heading_difference) > 2.5;
+  }
+
+  void Line(const std::vector<Vec2>& line, double offset, bool dashed) {
+    MeshBuilder& paint = At(kMarkings);
+    const double half = 0.5 * kLineWidth;
+    if (!dashed) {
+      paint.Ribbon(Densify(line), offset + half, offset - half, kMarkingZ);
+      return;
+    }
+    const double length = PolylineLength(line);
+    for (double s = 0.0; s < length; s += kDash + kDashGap) {
+      paint.Ribbon(SubLine(line, s, std::min(s + kDash, length)), offset + half, offset - half,
+                   kMarkingZ);
+    }
+  }
+
+  void Markings() {
+    std::map<std::string, std::vector<const routes::Lane*>> edges;
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (!lane.internal && lane.type == routes::LaneType::kDriving && lane.shape.size() >= 2) {
+        edges[lane.edge_id].push_back(&lane);
+      }
+    }
+    MeshBuilder& paint = At(kMarkings);
+    for (auto& [edge_id, lanes] : edges) {
+      std::sort(lanes.begin(), lanes.end(),
+                [](const routes::Lane* a, const routes::Lane* b) { return a->index < b->index; });
+      for (std::size_t i = 0; i < lanes.size(); ++i) {
+        const routes::Lane& lane = *lanes[i];
+        const double half = 0.5 * lane.width;
+        paint.SetMaterial(kWhitePaint, SemanticClass::kRoadLine);
+        if (i == 0) Line(lane.shape, -(half - 0.25), false);
+        if (i + 1 < lanes.size()) {
+          Line(lane.shape, half, true);
+          continue;
+        }
+        // The leftmost lane: a yellow centre line when traffic comes the other way (each
+        // direction paints its own, giving a double line), else a white edge line.
+        const Pose2 middle = PoseAt(lane.shape, 0.5 * lane.length);
+        const bool centre =
+            OppositeTrafficAt(middle.ToWorld({0.0, half + 0.6}), middle.heading, edge_id);
+        if (centre) {
+          paint.SetMaterial(kYellowPaint, SemanticClass::kRoadLine);
+          Line(lane.shape, half - 0.15, false);
+        } else {
+          Line(lane.shape, half - 0.25, false);
+        }
+      }
+    }
+    // Stop lines, one per approaching lane, 0.4 m deep.
+    paint.SetMaterial(kWhitePaint, SemanticClass::kRoadLine);
+    std::map<std::string, bool> done;
+    for (const StopLine& line : network_.StopLines()) {
+      if (done[line.lane_id]) continue;
+      done[line.lane_id] = true;
+      const Vec2 back = UnitVector(line.lane_heading) * -0.4;
+      paint.Quad(P(line.left, kMarkingZ), P(line.right, kMarkingZ), P(line.right + back, kMarkingZ),
+                 P(line.left + back, kMarkingZ));
+    }
+  }
+
+  // True when a point is on or within `margin` of any lane (road, sidewalk, crossing).
+  bool NearLanes(Vec2 p, double margin) const {
+    for (const routes::LaneType type :
+         {routes::LaneType::kDriving, routes::LaneType::kSidewalk, routes::LaneType::kOther,
+          routes::LaneType::kBike, routes::LaneType::kShoulder, routes::LaneType::kParking}) {
+      const auto nearest = network_.NearestLane({p, 0.0}, type);
+      if (!nearest) continue;
+      const routes::Lane& lane = network_.lanes()[static_cast<std::size_t>(nearest->lane)];
+      const double reach = lane.walking_area ? 6.0 : 0.5 * lane.width;
+      if (nearest->distance < reach + margin) return true;
+    }
+    return false;
+  }
+
+  void Buildings() {
+    MeshBuilder& mesh = At(kObjects);
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (lane.type != routes::LaneType::kSidewalk || lane.internal || lane.length < 12.0) {
+        continue;
+      }
+      double s = random_.Uniform(2.0, 8.0);
+      while (s < lane.length - 4.0) {
+        const double frontage = random_.Uniform(9.0, 18.0);
+        const double depth = random_.Uniform(9.0, 16.0);
+        const double floors = static_cast<double>(random_.UniformInt(2, 9));
+        const double setback = random_.Uniform(1.5, 4.0);
+        const Pose2 at = PoseAt(lane.shape, s + 0.5 * frontage);
+        Footprint footprint{
+            {at.ToWorld({0.0, -(0.5 * lane.width + setback + 0.5 * depth)}), at.heading},
+            frontage,
+            depth};
+        s += frontage + random_.Uniform(1.0, 6.0);
+        bool clear = true;
+        for (const Vec2 p : footprint.Samples(2.0)) {
+          if (NearLanes(p, 0.8)) {
+            clear = false;
+            break;
+          }
+          for (const Footprint& other : buildings_) {
+            if (other.Contains(p)) {
+              clear = false;
+              break;
+            }
+          }
+          if (!clear) break;
+        }
+        if (!clear) continue;
+        buildings_.push_back(footprint);
+        const double height = floors * 3.2 + 0.6;
+        const Rgb facade = Pick(random_, {{170, 160, 145},
+                                          {150, 120, 100},
+                                          {190, 185, 175},
+                                          {120, 110, 105},
+                                          {165, 140, 110},
+                                          {140, 150, 155}});
+        mesh.SetMaterial(facade, SemanticClass::kBuilding);
+        mesh.Box(footprint.pose, frontage, depth, 0.0, height);
+        mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding);
+        mesh.Box(footprint.pose, frontage - 0.6, depth - 0.6, height, height + 0.4);
+        Windows(footprint, floors);
+      }
+    }
+  }
+
+  // One window band per floor and face; some glow at night.
+  void Windows(const Footprint& footprint, double floors) {
+    MeshBuilder& mesh = At(kObjects);
+    const Pose2& pose = footprint.pose;
+    struct Face {
+      double along, across;  // half extents: along the face, and the face's offset
+      Vec2 axis, normal;     // local
+    };
+    const double hl = 0.5 * footprint.length;
+    const double hw = 0.5 * footprint.width;
+    const Face faces[4] = {{hl, hw + 0.03, {1, 0}, {0, 1}},
+                           {hl, hw + 0.03, {-1, 0}, {0, -1}},
+                           {hw, hl + 0.03, {0, -1}, {1, 0}},
+                           {hw, hl + 0.03, {0, 1}, {-1, 0}}};
+    for (int floor = 0; floor < static_cast<int>(floors); ++floor) {
+      const double z0 = floor * 3.2 + 1.0;
+      const double z1 = z0 + 1.3;
+      for (const Face& face : faces) {
+        if (face.along < 1.2) continue;
+        const bool lit = random_.Uniform(0.0, 1.0) < 0.45;
+        mesh.SetMaterial(kGlass, SemanticClass::kBuilding, lit ? Shading::kWindow : Shading::kLit);
+        const Vec2 c = face.normal * face.across;
+        const Vec2 a = pose.ToWorld(c - face.axis * (face.along - 0.8));
+        const Vec2 b = pose.ToWorld(c + face.axis * (face.along - 0.8));
+        mesh.Quad(P(a, z0), P(b, z0), P(b, z1), P(a, z1));
+      }
+    }
+  }
+
+  void StreetFurniture() {
+    MeshBuilder& mesh = At(kObjects);
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (lane.type != routes::LaneType::kSidewalk || lane.internal || lane.length < 10.0) {
+        continue;
+      }
+      const double half = 0.5 * lane.width;
+      for (double s = random_.Uniform(4.0, 10.0); s < lane.length - 4.0;
+           s += random_.Uniform(12.0, 20.0)) {
+        const Pose2 at = PoseAt(lane.shape, s);
+        if (random_.Uniform(0.0, 1.0) < 0.6) {
+          // A tree at the outer edge of the sidewalk.
+          const Pose2 trunk{at.ToWorld({0.0, -(half - 0.45)}), at.heading};
+          const double height = random_.Uniform(4.5, 7.0);
+          const double crown = random_.Uniform(2.2, 3.2);
+          mesh.SetMaterial({85, 65, 45}, SemanticClass::kVegetation);
+          mesh.Box(trunk, 0.3, 0.3, kKerbHeight, height - crown + 0.3);
+          const Rgb leaves = Pick(random_, {{60, 100, 45}, {75, 115, 50}, {55, 90, 50}});
+          mesh.SetMaterial(leaves, SemanticClass::kVegetation);
+          const Pose2 top{trunk.position, at.heading + random_.Uniform(0.0, 1.5)};
+          mesh.Box(top, crown, crown, height - crown, height);
+          mesh.SetMaterial(Scaled(leaves, 1.15), SemanticClass::kVegetation);
+          mesh.Box({trunk.position, top.heading + 0.785}, 0.7 * crown, 0.7 * crown, height,
+                   height + 0.6);
+        } else {
+          // A street lamp at the kerb, its arm over the road.
+          const Pose2 pole{at.ToWorld({0.0, half - 0.35}), at.heading};
+          mesh.SetMaterial(kPoleGrey, SemanticClass::kPole);
+          mesh.Box(pole, 0.16, 0.16, kKerbHeight, 6.6);
+          mesh.LocalBox(pole, 0.0, 0.8, 0.1, 1.6, 6.45, 6.55);
+          mesh.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow);
+          mesh.LocalBox(pole, 0.0, 1.45, 0.3, 0.6, 6.3, 6.45);
+        }
+      }
+    }
+  }
+
+  void Ground() {
+    double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
+    for (const routes::Lane& lane : network_.lanes()) {
+      for (const Vec2 p : lane.shape) {
+        min_x = std::min(min_x, p.x);
+        min_y = std::min(min_y, p.y);
+        max_x = std::max(max_x, p.x);
+        max_y = std::max(max_y, p.y);
+      }
+    }
+    if (min_x > max_x) return;
+    const double x0 = std::floor((min_x - kGroundMargin) / kTileSize) * kTileSize;
+    const double y0 = std::floor((min_y - kGroundMargin) / kTileSize) * kTileSize;
+    MeshBuilder& mesh = At(kGround);
+    mesh.SetMaterial(kGrass, SemanticClass::kTerrain);
+    for (double x = x0; x < max_x + kGroundMargin; x += kTileSize) {
+      for (double y = y0; y < max_y + kGroundMargin; y += kTileSize) {
+        mesh.Quad({x, y, kGroundZ}, {x + kTileSize, y, kGroundZ},
+                  {x + kTileSize, y + kTileSize, kGroundZ}, {x, y + kTileSize, kGroundZ});
+      }
+    }
+  }
+
+  // Sorts triangles into tiles (by centroid), layers in order within each tile.
+  StaticScene Tiled() {
+    struct Key {
+      long tx, ty;
+      int layer;
+      bool operator<(const Key& o) const {
+        return std::tie(tx, ty, layer) < std::tie(o.tx, o.ty, o.layer);
+      }
+    };
+    std::map<Key, std::vector<Vertex>> buckets;
+    for (int layer = 0; layer < kLayerCount; ++layer) {
+      const std::vector<Vertex>& v = layers_[layer].vertices();
+      for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+        const double cx = (v[i].x + v[i + 1].x + v[i + 2].x) / 3.0;
+        const double cy = (v[i].y + v[i + 1].y + v[i + 2].y) / 3.0;
+        const Key key{static_cast<long>(std::floor(cx / kTileSize)),
+                      static_cast<long>(std::floor(cy / kTileSize)), layer};
+        auto& bucket = buckets[key];
+        bucket.insert(bucket.end(), v.begin() + static_cast<std::ptrdiff_t>(i),
+                      v.begin() + static_cast<std::ptrdiff_t>(i + 3));
+      }
+    }
+    StaticScene scene;
+    long current_x = 0, current_y = 0;
+    bool open = false;
+    for (const auto& [key, vertices] : buckets) {
+      if (!open || key.tx != current_x || key.ty != current_y) {
+        scene.tiles.push_back({scene.vertices.size(), 0, {}});
+        current_x = key.tx;
+        current_y = key.ty;
+        open = true;
+      }
+      DrawRange& tile = scene.tiles.back();
+      for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
+      scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
+      tile.count += vertices.size();
+    }
+    return scene;
+  }
+
+  const routes::RoadNetwork& network_;
+  RandomStream random_;
+  MeshBuilder layers_[kLayerCount];
+  std::vector<Footprint> buildings_;
+};
+
+// ---- Per-frame objects ----
+
+Rgb VehicleColour(ActorId id) {
+  static constexpr Rgb kPaints[] = {{180, 30, 30},   {30, 60, 150}, {200, 200, 205}, {25, 25, 28},
+                                    {120, 125, 130}, {30, 110, 60}, {215, 170, 40},  {90, 40, 110},
+                                    {240, 240, 240}, {150, 75, 35}};
+  return kPaints[MixSeed(0xCA5, id.value) % std::size(kPaints)];
+}
+
+Rgb ClothesColour(ActorId id, std::uint64_t part) {
+  static constexpr Rgb kClothes[] = {{40, 40, 60}, {120, 30, 30}, {30, 80, 120},  {200, 190, 170},
+                                     {60, 90, 50}, {30, 30, 30},  {180, 120, 40}, {100, 100, 110}};
+  return kClothes[MixSeed(part, id.value) % std::size(kClothes)];
+}
+
+void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls) {
+  const Pose2& pose = actor.pose;
+  const double l = actor.length;
+  const double w = actor.width;
+  const Rgb paint = VehicleColour(actor.id);
+  mesh.SetMaterial(kTyre, cls);
+  for (const double fx : {0.5 * l - 0.85, -(0.5 * l - 0.85)}) {
+    for (const double fy : {0.5 * w - 0.14, -(0.5 * w - 0.14)}) {
+      mesh.LocalBox(pose, fx, fy, 0.64, 0.26, 0.0, 0.64);
+    }
+  }
+  mesh.SetMaterial(paint, cls);
+  mesh.LocalBox(pose, 0.0, 0.0, l, w - 0.04, 0.28, 0.98);
+  mesh.SetMaterial(kGlass, cls);
+  mesh.LocalBox(pose, -0.06 * l, 0.0, 0.5 * l, w - 0.18, 0.98, 1.40);
+  mesh.SetMaterial(paint, cls);
+  mesh.LocalBox(pose, -0.07 * l, 0.0, 0.44 * l, w - 0.22, 1.40, 1.48);
+  // Head lamps glow at night; tail lamps are bright when braking.
+  mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
+  for (const double fy : {0.5 * w - 0.38, -(0.5 * w - 0.38)}) {
+    mesh.LocalBox(pose, 0.5 * l, fy, 0.04, 0.34, 0.68, 0.84);
+  }
+  const bool braking =
+      actor.velocity.x * actor.velocity.x + actor.velocity.y * actor.velocity.y < 0.25;
+  if (braking) {
+    mesh.SetMaterial({255, 25, 20}, cls, Shading::kEmissive);
+  } else {
+    mesh.SetMaterial({130, 15, 12}, cls, Shading::kNightGlow);
+  }
+  for (const double fy : {0.5 * w - 0.3, -(0.5 * w - 0.3)}) {
+    mesh.LocalBox(pose, -0.5 * l, fy, 0.04, 0.3, 0.74, 0.9);
+  }
+}
+
+void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus) {
+  const Pose2& pose = actor.pose;
+  const double l = actor.length;
+  const double w = actor.width;
+  const SemanticClass cls = bus ? SemanticClass::kBus : SemanticClass::kTruck;
+  mesh.SetMaterial(kTyre, cls);
+  for (const double fx : {0.5 * l - 1.4, -(0.5 * l - 1.6), -(0.5 * l - 2.9)}) {
+    for (const double fy : {0.5 * w - 0.2, -(0.5 * w - 0.2)}) {
+      mesh.LocalBox(pose, fx, fy, 1.0, 0.34, 0.0, 1.0);
+    }
+  }
+  const Rgb paint = VehicleColour(actor.id);
+  if (bus) {
+    mesh.SetMaterial(paint, cls);
+    mesh.LocalBox(pose, 0.0, 0.0, l, w, 0.35, 3.1);
+    mesh.SetMaterial(kGlass, cls, Shading::kWindow);
+    mesh.LocalBox(pose, 0.1, 0.0, l - 0.4, w + 0.04, 1.5, 2.5);
+  } else {
+    mesh.SetMaterial(paint, cls);
+    mesh.LocalBox(pose, 0.5 * l - 1.15, 0.0, 2.3, w, 0.5, 2.8);
+    mesh.SetMaterial(kGlass, cls);
+    mesh.LocalBox(pose, 0.5 * l - 0.6, 0.0, 1.24, w + 0.02, 1.7, 2.6);
+    mesh.SetMaterial({210, 210, 205}, cls);
+    mesh.LocalBox(pose, -1.2, 0.0, l - 2.5, w, 0.9, 3.6);
+  }
+  mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
+  for (const double fy : {0.5 * w - 0.35, -(0.5 * w - 0.35)}) {
+    mesh.LocalBox(pose, 0.5 * l, fy, 0.06, 0.3, 0.7, 0.9);
+  }
+  mesh.SetMaterial({130, 15, 12}, cls, Shading::kNightGlow);
+  for (const double fy : {0.5 * w - 0.3, -(0.5 * w - 0.3)}) {
+    mesh.LocalBox(pose, -0.5 * l, fy, 0.06, 0.3, 0.8, 1.0);
+  }
+}
+
+void Person(MeshBuilder& mesh, const Pose2& pose, ActorId id, SemanticClass cls, double base) {
+  mesh.SetMaterial(ClothesColour(id, 1), cls);
+  if (base == 0.0) {
+    for (const double fy : {0.1, -0.1}) mesh.LocalBox(pose, 0.0, fy, 0.18, 0.15, 0.0, 0.86);
+  } else {
+    for (const double fy : {0.13, -0.13}) {
+      mesh.LocalBox(pose, 0.1, fy, 0.16, 0.12, base - 0.45, base + 0.05);
+    }
+  }
+  const double hip = base == 0.0 ? 0.86 : base;
+  mesh.SetMaterial(ClothesColour(id, 2), cls);
+  mesh.LocalBox(pose, 0.0, 0.0, 0.24, 0.42, hip, hip + 0.6);
+  for (const double fy : {0.27, -0.27})
+    mesh.LocalBox(pose, 0.0, fy, 0.12, 0.1, hip - 0.05, hip + 0.55);
+  static constexpr Rgb kSkin[] = {{225, 185, 150}, {170, 120, 85}, {110, 75, 50}};
+  mesh.SetMaterial(kSkin[MixSeed(3, id.value) % std::size(kSkin)], cls);
+  mesh.LocalBox(pose, 0.0, 0.0, 0.2, 0.18, hip + 0.64, hip + 0.9);
+}
+
+void Bicycle(MeshBuilder& mesh, const ActorView& actor) {
+  const Pose2& pose = actor.pose;
+  mesh.SetMaterial(kTyre, SemanticClass::kBicycle);
+  for (const double fx : {0.52, -0.52}) mesh.LocalBox(pose, fx, 0.0, 0.66, 0.05, 0.0, 0.66);
+  mesh.SetMaterial(VehicleColour(actor.id), SemanticClass::kBicycle);
+  mesh.LocalBox(pose, 0.0, 0.0, 1.0, 0.06, 0.45, 0.75);
+  mesh.LocalBox(pose, 0.45, 0.0, 0.06, 0.5, 0.95, 1.0);
+  Person(mesh, {pose.ToWorld({-0.12, 0.0}), pose.heading}, actor.id, SemanticClass::kRider, 0.9);
+}
+
+void Cone(MeshBuilder& mesh, const Pose2& pose, double height) {
+  const double k = height / 0.7;
+  mesh.SetMaterial({30, 30, 30}, SemanticClass::kStatic);
+  mesh.Box(pose, 0.4 * k, 0.4 * k, 0.0, 0.04 * k);
+  mesh.SetMaterial({240, 100, 20}, SemanticClass::kStatic);
+  mesh.Box(pose, 0.3 * k, 0.3 * k, 0.04 * k, 0.32 * k);
+  mesh.SetMaterial({235, 235, 235}, SemanticClass::kStatic);
+  mesh.Box(pose, 0.22 * k, 0.22 * k, 0.32 * k, 0.46 * k);
+  mesh.SetMaterial({240, 100, 20}, SemanticClass::kStatic);
+  mesh.Box(pose, 0.14 * k, 0.14 * k, 0.46 * k, 0.7 * k);
+}
+
+void Barrier(MeshBuilder& mesh, const Pose2& pose, double length, double width, double height) {
+  mesh.SetMaterial({220, 220, 220}, SemanticClass::kStatic);
+  mesh.Box(pose, length, width, 0.0, 0.5 * height);
+  mesh.SetMaterial({200, 30, 30}, SemanticClass::kStatic);
+  mesh.Box(pose, length, width, 0.5 * height, height);
+}
+
+void Sign(MeshBuilder& mesh, const Pose2& pose, bool stop) {
+  mesh.SetMaterial(kPoleGrey, SemanticClass::kPole);
+  mesh.Box(pose, 0.08, 0.08, 0.0, 2.2);
+  const Vec2 face = pose.ToWorld({0.06, 0.0});
+  const Vec2 side = pose.Left();
+  const Point3 n{std::cos(pose.heading), std::sin(pose.heading), 0.0};
+  if (stop) {
+    mesh.SetMaterial({190, 20, 25}, SemanticClass::kTrafficSign);
+    const double r = 0.38;
+    const double zc = 2.2;
+    for (int i = 0; i < 8; ++i) {
+      const double a0 = kPi / 8.0 + i * kPi / 4.0;
+      const double a1 = a0 + kPi / 4.0;
+      const Point3 c = P(face, zc);
+      const Point3 p0 = P(face + side * (r * std::cos(a0)), zc + r * std::sin(a0));
+      const Point3 p1 = P(face + side * (r * std::cos(a1)), zc + r * std::sin(a1));
+      mesh.Triangle(c, p0, p1);
+    }
+  } else {
+    mesh.SetMaterial({235, 190, 30}, SemanticClass::kTrafficSign);
+    const double r = 0.45;
+    mesh.Triangle(P(face, 2.2 + r), P(face + side * r, 2.2 - 0.5 * r),
+                  P(face - side * r, 2.2 - 0.5 * r));
+  }
+  (void)n;
+}
+
+void TrafficLight(MeshBuilder& mesh, const StopLine& line, SignalState state) {
+  const Vec2 forward = UnitVector(line.lane_heading);
+  const Vec2 right = -LeftNormal(forward);
+  const Vec2 base = line.right + right * 1.0;
+  const Pose2 pole{base, line.lane_heading};
+  mesh.SetMaterial(kPoleGrey, SemanticClass::kPole);
+  mesh.Box(pole, 0.16, 0.16, 0.0, 3.0);
+  mesh.SetMaterial(kHousing, SemanticClass::kTrafficLight);
+  mesh.Box(pole, 0.32, 0.4, 3.0, 4.15);
+  struct Lamp {
+    SignalState state;
+    Rgb on;
+  };
+  const Lamp lamps[3] = {{SignalState::kRed, {255, 30, 20}},
+                         {SignalState::kYellow, {255, 190, 0}},
+                         {SignalState::kGreen, {30, 255, 90}}};
+  for (const Lamp& lamp : lamps) {
+    const Point3 c = TrafficLightLampPosition(line, lamp.state);
+    if (state == lamp.state) {
+      mesh.SetMaterial(lamp.on, SemanticClass::kTrafficLight, Shading::kEmissive);
+    } else {
+      mesh.SetMaterial(kLampOff, SemanticClass::kTrafficLight);
+    }
+    // A square facing the oncoming traffic (against the lane heading).
+    const Vec2 centre{c.x, c.y};
+    const Vec2 half = right * 0.12;
+    mesh.Quad(P(centre - half, c.z - 0.12), P(centre + half, c.z - 0.12),
+              P(centre + half, c.z + 0.12), P(centre - half, c.z + 0.12));
+  }
+}
+
+void Rain(const SceneSnapshot& snapshot, MeshBuilder& mesh) {
+  const double amount = std::clamp(snapshot.weather.precipitation / 100.0, 0.0, 1.0);
+  const int streaks = static_cast<int>(std::lround(700.0 * amount));
+  if (streaks == 0) return;
+  RandomStream random(MixSeed(snapshot.frame, "rain"));
+  mesh.SetMaterial({175, 180, 190}, SemanticClass::kUnlabeled);
+  const Vec2 wind = UnitVector(0.6) * (0.004 * snapshot.weather.wind_intensity);
+  for (int i = 0; i < streaks; ++i) {
+    const Vec2 at =
+        snapshot.ego.pose.position + Vec2{random.Uniform(-14.0, 14.0), random.Uniform(-14.0, 14.0)};
+    const double z = random.Uniform(0.0, 4.5);
+    const double length = random.Uniform(0.3, 0.7);
+    const Vec2 top = at + wind;
+    const double hw = 0.004;
+    mesh.Quad(P(at + Vec2{-hw, 0.0}, z), P(at + Vec2{hw, 0.0}, z),
+              P(top + Vec2{hw, 0.0}, z + length), P(top + Vec2{-hw, 0.0}, z + length));
+    mesh.Quad(P(at + Vec2{0.0, -hw}, z), P(at + Vec2{0.0, hw}, z),
+              P(top + Vec2{0.0, hw}, z + length), P(top + Vec2{0.0, -hw}, z + length));
+  }
+}
+
+void CloseRange(DynamicScene& out, MeshBuilder& mesh, std::size_t first) {
+  DrawRange range{first, mesh.vertices().size() - first, {}};
+  for (std::size_t i = first; i < mesh.vertices().size(); ++i) {
+    const Vertex& v = mesh.vertices()[i];
+    range.bounds.Add(v.x, v.y, v.z);
+  }
+  if (range.count > 0) out.objects.push_back(range);
+}
+
+}  // namespace
+
+void Bounds::Add(float x, float y, float z) {
+  min[0] = std::min(min[0], x);
+  min[1] = std::min(min[1], y);
+  min[2] = std::min(min[2], z);
+  max[0] = std::max(max[0], x);
+  max[1] = std::max(max[1], y);
+  max[2] = std::max(max[2], z);
+}
+
+void MeshBuilder::Emit(const Point3& p, const Point3& n) {
+  vertices_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
+                       static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z),
+                       colour_.r, colour_.g, colour_.b, static_cast<std::uint8_t>(shading_),
+                       static_cast<std::uint8_t>(semantic_), 0, 0, 0});
+}
+
+void MeshBuilder::Triangle(const Point3& a, const Point3& b, const Point3& c) {
+  Point3 n = Normalised(CrossP(Sub(b, a), Sub(c, a)));
+  if (n.z < -1e-6) n = {-n.x, -n.y, -n.z};  // flat surfaces face up; walls set their own
+  Emit(a, n);
+  Emit(b, n);
+  Emit(c, n);
+}
+
+void MeshBuilder::Quad(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  Triangle(a, b, c);
+  Triangle(a, c, d);
+}
+
+void MeshBuilder::LocalBox(const Pose2& frame, double cx, double cy, double length, double width,
+                           double z0, double z1) {
+  Box({frame.ToWorld({cx, cy}), frame.heading}, length, width, z0, z1);
+}
+
+void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0, double z1) {
+  const Vec2 f = pose.Forward() * (0.5 * length);
+  const Vec2 l = pose.Left() * (0.5 * width);
+  const Vec2 c = pose.position;
+  const Vec2 fl = c + f + l, fr = c + f - l, bl = c - f + l, br = c - f - l;
+  auto wall = [this, z0, z1](Vec2 a, Vec2 b, Vec2 normal) {
+    const double n = Norm(normal);
+    const Point3 nn{normal.x / n, normal.y / n, 0.0};
+    const Point3 p[4] = {P(a, z0), P(b, z0), P(b, z1), P(a, z1)};
+    Emit(p[0], nn);
+    Emit(p[1], nn);
+    Emit(p[2], nn);
+    Emit(p[0], nn);
+    Emit(p[2], nn);
+    Emit(p[3], nn);
+  };
+  wall(fr, fl, f);
+  wall(bl, br, -f);
+  wall(fl, bl, l);
+  wall(br, fr, -l);
+  const Point3 up{0.0, 0.0, 1.0};
+  const Point3 top[4] = {P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)};
+  Emit(top[0], up);
+  Emit(top[1], up);
+  Emit(top[2], up);
+  Emit(top[0], up);
+  Emit(top[2], up);
+  Emit(top[3], up);
+}
+
+void MeshBuilder::Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset,
+                         double z) {
+  if (line.size() < 2) return;
+  const std::vector<Vec2> normals = MitredNormals(line);
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Vec2 a_left = line[i - 1] + normals[i - 1] * left_offset;
+    const Vec2 a_right = line[i - 1] + normals[i - 1] * right_offset;
+    const Vec2 b_left = line[i] + normals[i] * left_offset;
+    const Vec2 b_right = line[i] + normals[i] * right_offset;
+    Quad(P(a_right, z), P(b_right, z), P(b_left, z), P(a_left, z));
+  }
+}
+
+void MeshBuilder::Curtain(const std::vector<Vec2>& line, double offset, double z0, double z1) {
+  if (line.size() < 2) return;
+  const std::vector<Vec2> normals = MitredNormals(line);
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Vec2 a = line[i - 1] + normals[i - 1] * offset;
+    const Vec2 b = line[i] + normals[i] * offset;
+    const Vec2 d = b - a;
+    const double length = Norm(d);
+    if (length < 1e-6) continue;
+    // Faces away from the line: left for positive offsets, right for others.
+    Vec2 side = LeftNormal(d * (1.0 / length));
+    if (offset <= 0.0) side = -side;
+    const Point3 n{side.x, side.y, 0.0};
+    Emit(P(a, z0), n);
+    Emit(P(b, z0), n);
+    Emit(P(b, z1), n);
+    Emit(P(a, z0), n);
+    Emit(P(b, z1), n);
+    Emit(P(a, z1), n);
+  }
+}
+
+void MeshBuilder::Polygon(const std::vector<Vec2>& outline, double z) {
+  if (outline.size() < 3) return;
+  Vec2 centre;
+  for (const Vec2 p : outline) centre = centre + p;
+  centre = centre * (1.0 / static_cast<double>(outline.size()));
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    Triangle(P(centre, z), P(outline[i], z), P(outline[(i + 1) % outline.size()], z));
+  }
+}
+
+StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed) {
+  return StaticBuilder(network, seed).Build();
+}
+
+void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out) {
+  MeshBuilder mesh;
+  mesh.vertices().swap(out.vertices);
+  mesh.Clear();
+  out.objects.clear();
+  for (const ActorView& actor : snapshot.actors) {
+    const std::size_t first = mesh.vertices().size();
+    switch (actor.kind) {
+      case ActorKind::kVehicle:
+        if (actor.length >= 10.0) {
+          LargeVehicle(mesh, actor, true);
+        } else if (actor.length >= 7.0) {
+          LargeVehicle(mesh, actor, false);
+        } else if (actor.length < 2.5) {
+          Bicycle(mesh, actor);
+        } else {
+          Car(mesh, actor, SemanticClass::kCar);
+        }
+        break;
+      case ActorKind::kPedestrian:
+        Person(mesh, actor.pose, actor.id, SemanticClass::kPedestrian, 0.0);
+        break;
+      case ActorKind::kStatic:
+        if (actor.length * actor.width < 0.6) {
+          Cone(mesh, actor.pose, 0.7);
+        } else {
+          Barrier(mesh, actor.pose, actor.length, actor.width, 1.0);
+        }
+        break;
+    }
+    CloseRange(out, mesh, first);
+  }
+  for (const SceneProp& prop : snapshot.props) {
+    const std::size_t first = mesh.vertices().size();
+    switch (prop.kind) {
+      case PropKind::kCone:
+        Cone(mesh, prop.pose, prop.height);
+        break;
+      case PropKind::kBarrier:
+        Barrier(mesh, prop.pose, prop.length, prop.width, prop.height);
+        break;
+      case PropKind::kStopSign:
+        Sign(mesh, prop.pose, true);
+        break;
+      case PropKind::kWarningSign:
+        Sign(mesh, prop.pose, false);
+        break;
+      case PropKind::kWall:
+        mesh.SetMaterial({150, 145, 140}, SemanticClass::kWall);
+        mesh.Box(prop.pose, prop.length, prop.width, 0.0, prop.height);
+        break;
+    }
+    CloseRange(out, mesh, first);
+  }
+  // One traffic light per approaching lane, showing the state of its first link.
+  std::map<std::string, bool> done;
+  for (std::size_t i = 0; i < snapshot.stop_lines.size(); ++i) {
+    const StopLine& line = snapshot.stop_lines[i];
+    if (done[line.lane_id]) continue;
+    done[line.lane_id] = true;
+    const SignalState state = i < snapshot.signals.size() ? snapshot.signals[i] : SignalState::kOff;
+    const std::size_t first = mesh.vertices().size();
+    TrafficLight(mesh, line, state);
+    CloseRange(out, mesh, first);
+  }
+  // Rain apart: drawn without depth writes and left out of the semantic image.
+  const std::size_t first = mesh.vertices().size();
+  Rain(snapshot, mesh);
+  out.rain = {first, mesh.vertices().size() - first, {}};
+  out.vertices.swap(mesh.vertices());
+}
+
+}  // namespace loopbench::render::detail

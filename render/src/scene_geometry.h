@@ -1,0 +1,119 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// Triangle geometry of the camera scene, without any GL: the static town and per-frame objects.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "loopbench/render/camera_renderer.h"
+
+namespace loopbench::render::detail {
+
+/// How a vertex is lit (stored in the colour's alpha byte).
+enum class Shading : std::uint8_t {
+  kLit = 0,          ///< Ambient + sun, fogged.
+  kEmissive = 64,    ///< Own colour, fogged (lamps that are on).
+  kNightGlow = 128,  ///< Lit by day, glows with its own colour at night (lamp heads).
+  kWindow = 192,     ///< Lit by day, warm light at night (lit windows).
+  kSky = 255,        ///< Own colour, no fog, drawn at the far plane.
+};
+
+/// One vertex as the GL buffers hold it: 32 bytes.
+struct Vertex {
+  float x, y, z;
+  float nx, ny, nz;
+  std::uint8_t r, g, b, shading;
+  std::uint8_t semantic, pad0, pad1, pad2;
+};
+static_assert(sizeof(Vertex) == 32);
+
+struct Rgb {
+  std::uint8_t r{0}, g{0}, b{0};
+};
+
+/// An axis-aligned box, metres.
+struct Bounds {
+  float min[3]{1e30f, 1e30f, 1e30f};
+  float max[3]{-1e30f, -1e30f, -1e30f};
+  void Add(float x, float y, float z);
+  bool empty() const { return min[0] > max[0]; }
+};
+
+/// Appends triangles; every primitive takes the colour, class and shading set last.
+class MeshBuilder {
+ public:
+  void SetMaterial(Rgb colour, SemanticClass semantic, Shading shading = Shading::kLit) {
+    colour_ = colour;
+    semantic_ = semantic;
+    shading_ = shading;
+  }
+  void Triangle(const Point3& a, const Point3& b, const Point3& c);
+  /// a, b, c, d in order around the quad.
+  void Quad(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+  /// An oriented box on `pose` (footprint centre, heading), from z0 to z1, no bottom face.
+  void Box(const Pose2& pose, double length, double width, double z0, double z1);
+  /// A box given in `frame`'s local coordinates (x forward, y left) centred at (cx, cy).
+  void LocalBox(const Pose2& frame, double cx, double cy, double length, double width, double z0,
+                double z1);
+  /// A flat strip along `line` at height z, from `left` metres left of it to `right` metres
+  /// right of it (signed offsets: left of the line positive).
+  void Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset, double z);
+  /// Vertical faces along `line` at `offset` (left positive) from z0 to z1.
+  void Curtain(const std::vector<Vec2>& line, double offset, double z0, double z1);
+  /// A flat polygon (fan from its centroid) at height z.
+  void Polygon(const std::vector<Vec2>& outline, double z);
+
+  std::vector<Vertex>& vertices() { return vertices_; }
+  const std::vector<Vertex>& vertices() const { return vertices_; }
+  void Clear() { vertices_.clear(); }
+
+ private:
+  void Emit(const Point3& p, const Point3& n);
+  std::vector<Vertex> vertices_;
+  Rgb colour_{200, 200, 200};
+  SemanticClass semantic_{SemanticClass::kUnlabeled};
+  Shading shading_{Shading::kLit};
+};
+
+/// A contiguous run of vertices and the box around it.
+struct DrawRange {
+  std::size_t first{0};
+  std::size_t count{0};
+  Bounds bounds;
+};
+
+/// The town, built once: vertices grouped into square tiles, each one draw range.
+struct StaticScene {
+  std::vector<Vertex> vertices;
+  std::vector<DrawRange> tiles;
+};
+StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed);
+
+/// Per-frame objects: actors, traffic lights, props, rain. Each object is one draw range.
+struct DynamicScene {
+  std::vector<Vertex> vertices;
+  std::vector<DrawRange> objects;
+  DrawRange rain;  ///< Not in `objects`.
+};
+void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out);
+
+/// Sky dome and sun around `centre`, coloured for the weather.
+void BuildSky(const WeatherParameters& weather, Point3 centre, std::vector<Vertex>& out);
+
+/// Light and fog of a weather, as the shader uses them (colours 0..1).
+struct Lighting {
+  std::array<float, 3> sun_direction{0.0f, 0.0f, 1.0f};  ///< Towards the sun.
+  std::array<float, 3> sun_colour{0.6f, 0.6f, 0.6f};
+  std::array<float, 3> ambient{0.4f, 0.4f, 0.4f};
+  std::array<float, 3> fog_colour{0.7f, 0.75f, 0.8f};
+  std::array<float, 3> sky_reflection{0.6f, 0.7f, 0.8f};
+  float fog_density{0.0f};  ///< 1/m.
+  float night{0.0f};        ///< 0 day .. 1 night: how much kNightGlow glows.
+  float wetness{0.0f};      ///< 0..1.
+};
+Lighting LightingFor(const WeatherParameters& weather);
+
+}  // namespace loopbench::render::detail

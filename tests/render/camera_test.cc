@@ -1,0 +1,512 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "loopbench/common/error.h"
+#include "loopbench/render/bev.h"
+#include "loopbench/render/camera_renderer.h"
+#include "loopbench/render/video.h"
+#include "loopbench/routes/road_network.h"
+#include "loopbench/routes/towns.h"
+
+namespace loopbench::render {
+namespace {
+
+constexpr double kHalfPi = 0.5 * std::numbers::pi;
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+
+const routes::RoadNetwork& Town() {
+  static const routes::RoadNetwork network =
+      routes::RoadNetwork::Load(routes::ResolveTown("town01_grid"));
+  return network;
+}
+
+// One renderer for the whole binary: the static town is built once.
+CameraRenderer& Renderer() {
+  static CameraRenderer renderer(Town(), {});
+  return renderer;
+}
+
+// Bench2Drive's rig at test size, with depth and semantics.
+std::vector<CameraSpec> SmallRig() {
+  std::vector<CameraSpec> rig = Bench2DriveCameraRig();
+  for (CameraSpec& camera : rig) {
+    camera.width = kWidth;
+    camera.height = kHeight;
+    camera.depth = true;
+    camera.semantic = true;
+  }
+  return rig;
+}
+
+// s_c_1 northbound, 100 m south of the signalised junction c.
+SceneSnapshot EgoNorthbound(double y = 100.0) {
+  SceneSnapshot snapshot;
+  snapshot.ego.pose = {{205.25, y}, kHalfPi};
+  return snapshot;
+}
+
+// A world point in the CARLA vehicle frame of the ego (x forward, y right, z up).
+struct Carla {
+  double x, y, z;
+};
+Carla ToEgo(const EgoState& ego, Point3 world) {
+  const Vec2 local = ego.pose.ToLocal({world.x, world.y});
+  return {local.x, -local.y, world.z};
+}
+
+// Where an ego-frame point falls in a camera, from the image's own K and camera-to-ego matrix
+// (the way a planner would use them); nullopt behind the camera.
+struct Pixel {
+  double column, row;
+};
+std::optional<Pixel> Project(const CameraImage& image, Carla p) {
+  const double* m = image.extrinsics;
+  const double d[3] = {p.x - m[3], p.y - m[7], p.z - m[11]};
+  // Inverse rotation = transpose: camera-frame (x forward, y right, z up) coordinates.
+  const double cx = m[0] * d[0] + m[4] * d[1] + m[8] * d[2];
+  const double cy = m[1] * d[0] + m[5] * d[1] + m[9] * d[2];
+  const double cz = m[2] * d[0] + m[6] * d[1] + m[10] * d[2];
+  if (cx <= 0.1) return std::nullopt;
+  const double* k = image.intrinsics;
+  return Pixel{k[2] + k[0] * cy / cx, k[5] - k[4] * cz / cx};
+}
+
+bool Inside(const CameraImage& image, const Pixel& p) {
+  return p.column >= 0.0 && p.row >= 0.0 && p.column < image.width && p.row < image.height;
+}
+
+std::size_t Index(const CameraImage& image, int column, int row) {
+  return static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) +
+         static_cast<std::size_t>(column);
+}
+
+int CountClass(const CameraImage& image, SemanticClass cls) {
+  int count = 0;
+  for (const std::uint8_t id : image.semantic) count += id == static_cast<std::uint8_t>(cls);
+  return count;
+}
+
+double MeanLuminance(const std::vector<CameraImage>& images) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const CameraImage& image : images) {
+    for (std::size_t i = 0; i < image.bgra.size(); i += 4) {
+      sum += 0.114 * image.bgra[i] + 0.587 * image.bgra[i + 1] + 0.299 * image.bgra[i + 2];
+      ++n;
+    }
+  }
+  return sum / static_cast<double>(n);
+}
+
+// Writes the six cameras, their semantics and depth, and a mosaic with the BEV, when
+// LOOPBENCH_CAMERA_SAMPLES names a folder (for people to look at; the tests do not need it).
+void MaybeWriteSamples(const std::string& name, const SceneSnapshot& snapshot,
+                       const std::vector<CameraImage>& images) {
+  const char* folder = std::getenv("LOOPBENCH_CAMERA_SAMPLES");
+  if (folder == nullptr) return;
+  const std::filesystem::path out(folder);
+  std::filesystem::create_directories(out);
+  for (const CameraImage& image : images) {
+    WritePng(out / (name + "_" + image.id + ".png"), ToBgr(image));
+    if (!image.semantic.empty()) {
+      WritePng(out / (name + "_" + image.id + "_semantic.png"), SemanticToBgr(image));
+    }
+    if (!image.depth.empty()) {
+      WritePng(out / (name + "_" + image.id + "_depth.png"), DepthToBgr(image));
+    }
+  }
+  const BevRenderer bev(Town(), {0.25, 400, 400});
+  BevFrame frame;
+  frame.centre = snapshot.ego.pose.position;
+  frame.ego = snapshot.ego;
+  frame.actors = snapshot.actors;
+  frame.stop_lines = snapshot.stop_lines;
+  frame.signals = snapshot.signals;
+  FrameOverlay overlay;
+  overlay.speed = snapshot.ego.speed();
+  overlay.command = "LANEFOLLOW";
+  overlay.infractions = {"sample: no infraction"};
+  const BgrImage mosaic =
+      ComposeMosaic(images, {400, 400, bev.Render(frame)}, overlay, {480, MosaicLayout{}.order});
+  WritePng(out / (name + "_mosaic.png"), mosaic);
+}
+
+ActorView Car(std::uint32_t id, Vec2 at, double heading) {
+  ActorView car;
+  car.id = {id};
+  car.kind = ActorKind::kVehicle;
+  car.pose = {at, heading};
+  return car;
+}
+
+// A busy street scene for the sample pictures: traffic, people, a cone, lights.
+SceneSnapshot BusyStreet(const WeatherParameters& weather) {
+  SceneSnapshot snapshot = EgoNorthbound(165.0);
+  snapshot.weather = weather;
+  snapshot.actors.push_back(Car(1, {205.25, 178.0}, kHalfPi));
+  snapshot.actors.push_back(Car(2, {201.75, 183.0}, kHalfPi));
+  snapshot.actors.push_back(Car(3, {194.75, 172.0}, -kHalfPi));
+  snapshot.actors.push_back(Car(4, {198.25, 150.0}, -kHalfPi));
+  ActorView bus = Car(5, {194.75, 215.0}, -kHalfPi);
+  bus.length = 12.0;
+  bus.width = 2.5;
+  snapshot.actors.push_back(bus);
+  ActorView truck = Car(6, {205.25, 145.0}, kHalfPi);
+  truck.length = 8.0;
+  truck.width = 2.4;
+  snapshot.actors.push_back(truck);
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    ActorView person;
+    person.id = {10 + i};
+    person.kind = ActorKind::kPedestrian;
+    person.pose = {{208.3 + 0.4 * i, 168.0 + 3.0 * i}, kHalfPi};
+    snapshot.actors.push_back(person);
+  }
+  ActorView bike = Car(20, {207.6, 158.0}, kHalfPi);
+  bike.length = 1.8;
+  bike.width = 0.6;
+  bike.velocity = {0.0, 4.0};
+  snapshot.actors.push_back(bike);
+  snapshot.props.push_back({PropKind::kCone, {{203.6, 171.0}, 0.0}});
+  snapshot.props.push_back({PropKind::kCone, {{203.6, 173.0}, 0.0}});
+  snapshot.props.push_back({PropKind::kWarningSign, {{208.2, 150.0}, -kHalfPi}});
+  snapshot.stop_lines = Town().StopLines();
+  for (const StopLine& line : snapshot.stop_lines) {
+    // North-south approaches red, east-west green.
+    const bool north_south = std::abs(std::cos(line.lane_heading)) < 0.5;
+    snapshot.signals.push_back(north_south ? SignalState::kRed : SignalState::kGreen);
+  }
+  return snapshot;
+}
+
+TEST(Camera, ImagesHaveTheRequestedSizeAndMatrices) {
+  const std::vector<CameraImage> images = Renderer().Render(EgoNorthbound(), SmallRig());
+  ASSERT_EQ(images.size(), 6u);
+  for (const CameraImage& image : images) {
+    EXPECT_EQ(image.width, kWidth);
+    EXPECT_EQ(image.height, kHeight);
+    EXPECT_EQ(image.bgra.size(), static_cast<std::size_t>(kWidth * kHeight * 4));
+    EXPECT_EQ(image.depth.size(), static_cast<std::size_t>(kWidth * kHeight));
+    EXPECT_EQ(image.semantic.size(), static_cast<std::size_t>(kWidth * kHeight));
+  }
+  EXPECT_EQ(images[0].id, "CAM_FRONT");
+  // 70 degrees over 320 pixels: f = 160 / tan(35 degrees).
+  EXPECT_NEAR(images[0].intrinsics[0], 160.0 / std::tan(35.0 * std::numbers::pi / 180.0), 1e-9);
+  EXPECT_DOUBLE_EQ(images[0].intrinsics[2], 160.0);
+  EXPECT_DOUBLE_EQ(images[0].intrinsics[5], 90.0);
+  EXPECT_DOUBLE_EQ(images[3].extrinsics[3], -2.0);    // CAM_BACK 2 m behind the centre
+  EXPECT_NEAR(images[3].extrinsics[0], -1.0, 1e-12);  // and looking backwards
+  // No depth or semantics when not asked for.
+  std::vector<CameraSpec> plain = SmallRig();
+  plain[0].depth = plain[0].semantic = false;
+  const std::vector<CameraImage> without = Renderer().Render(EgoNorthbound(), {plain[0]});
+  EXPECT_TRUE(without[0].depth.empty());
+  EXPECT_TRUE(without[0].semantic.empty());
+}
+
+TEST(Camera, CarTenMetresAheadIsInTheFrontCameraAtItsProjectionAndNowhereElse) {
+  SceneSnapshot snapshot = EgoNorthbound();
+  snapshot.actors.push_back(Car(7, {205.25, 110.0}, kHalfPi));
+  const std::vector<CameraImage> images = Renderer().Render(snapshot, SmallRig());
+  MaybeWriteSamples("car_ahead", snapshot, images);
+  const CameraImage& front = images[0];
+  // The middle of the car's rear face: 10 m ahead less half its 4.5 m length, 0.6 m up.
+  const auto rear = Project(front, ToEgo(snapshot.ego, {205.25, 110.0 - 2.25, 0.6}));
+  ASSERT_TRUE(rear.has_value());
+  ASSERT_TRUE(Inside(front, *rear));
+  const int column = static_cast<int>(rear->column);
+  const int row = static_cast<int>(rear->row);
+  EXPECT_EQ(front.semantic[Index(front, column, row)],
+            static_cast<std::uint8_t>(SemanticClass::kCar));
+  // The car's pixels are centred on the image's middle column (it is straight ahead), and it
+  // is about 1.9 m wide: 1.9 / 7.75 * f = 56 px at the rear face.
+  int count = 0;
+  double sum_column = 0.0;
+  int min_column = kWidth, max_column = -1;
+  for (int r = 0; r < kHeight; ++r) {
+    for (int c = 0; c < kWidth; ++c) {
+      if (front.semantic[Index(front, c, r)] != static_cast<std::uint8_t>(SemanticClass::kCar))
+        continue;
+      ++count;
+      sum_column += c;
+      min_column = std::min(min_column, c);
+      max_column = std::max(max_column, c);
+    }
+  }
+  ASSERT_GT(count, 500);
+  EXPECT_NEAR(sum_column / count, 160.0, 2.0);
+  const double focal = front.intrinsics[0];
+  EXPECT_NEAR(max_column - min_column + 1, 1.9 / (10.0 - 2.25 - 0.8) * focal, 6.0);
+  // Depth there is the distance to the rear face along the camera axis.
+  EXPECT_NEAR(front.depth[Index(front, column, row)], 10.0 - 2.25 - 0.8, 0.1);
+  for (std::size_t i = 1; i < images.size(); ++i) {
+    EXPECT_EQ(CountClass(images[i], SemanticClass::kCar), 0) << images[i].id;
+  }
+}
+
+TEST(Camera, DepthAtTheCentreOfAWallTwentyMetresAheadIsTwentyMetres) {
+  SceneSnapshot snapshot = EgoNorthbound();
+  // The wall's front face 20 m ahead of CAM_FRONT (0.8 m ahead of the centre); 0.4 m thick.
+  snapshot.props.push_back(
+      {PropKind::kWall, {{205.25, 100.0 + 0.8 + 20.0 + 0.2}, kHalfPi}, 0.4, 12.0, 6.0});
+  const std::vector<CameraImage> images = Renderer().Render(snapshot, SmallRig());
+  const CameraImage& front = images[0];
+  const float depth = front.depth[Index(front, kWidth / 2, kHeight / 2)];
+  EXPECT_NEAR(depth, 20.0, 0.2);
+  EXPECT_EQ(front.semantic[Index(front, kWidth / 2, kHeight / 2)],
+            static_cast<std::uint8_t>(SemanticClass::kWall));
+  // The sky reads as CARLA's 1000 m.
+  EXPECT_FLOAT_EQ(images[3].depth[Index(images[3], kWidth / 2, 2)], 1000.0f);
+}
+
+TEST(Camera, RedLightAheadShowsRedWhereItsLampProjects) {
+  SceneSnapshot snapshot = EgoNorthbound(172.0);  // 17 m before the stop line at y = 189
+  for (const StopLine& line : Town().StopLines()) {
+    if (line.lane_id == "s_c_1") {
+      snapshot.stop_lines.push_back(line);
+      snapshot.signals.push_back(SignalState::kRed);
+    }
+  }
+  ASSERT_FALSE(snapshot.stop_lines.empty());
+  const StopLine& line = snapshot.stop_lines.front();
+  std::vector<CameraSpec> rig = SmallRig();
+  rig.resize(1);
+  auto lamp_colour = [&](SignalState lamp, const std::vector<CameraImage>& images) {
+    const auto p = Project(images[0], ToEgo(snapshot.ego, TrafficLightLampPosition(line, lamp)));
+    EXPECT_TRUE(p.has_value() && Inside(images[0], *p));
+    const std::size_t i = Index(images[0], static_cast<int>(p->column), static_cast<int>(p->row));
+    return std::array<int, 3>{images[0].bgra[4 * i + 2], images[0].bgra[4 * i + 1],
+                              images[0].bgra[4 * i]};  // r, g, b
+  };
+  const std::vector<CameraImage> red = Renderer().Render(snapshot, rig);
+  MaybeWriteSamples("red_light", snapshot, red);
+  const auto red_lamp = lamp_colour(SignalState::kRed, red);
+  EXPECT_GT(red_lamp[0], 200);
+  EXPECT_LT(red_lamp[1], 80);
+  EXPECT_LT(red_lamp[2], 80);
+  const auto green_lamp_off = lamp_colour(SignalState::kGreen, red);
+  EXPECT_LT(green_lamp_off[1], 100);
+  EXPECT_EQ(red[0].semantic[Index(red[0], 0, 0)], static_cast<std::uint8_t>(SemanticClass::kSky));
+
+  snapshot.signals.assign(snapshot.stop_lines.size(), SignalState::kGreen);
+  const std::vector<CameraImage> green = Renderer().Render(snapshot, rig);
+  const auto green_lamp = lamp_colour(SignalState::kGreen, green);
+  EXPECT_GT(green_lamp[1], 200);
+  EXPECT_LT(green_lamp[0], 80);
+  const auto red_lamp_off = lamp_colour(SignalState::kRed, green);
+  EXPECT_LT(red_lamp_off[0], 100);
+}
+
+TEST(Camera, TheSixCamerasTogetherSeeEveryDirection) {
+  // Out in the open, 1.5 km from the town, so that no building hides a post.
+  SceneSnapshot snapshot;
+  snapshot.ego.pose = {{1500.0, 1500.0}, 0.3};
+  // A post every 5 degrees, 12 m from the rig's middle, at camera height.
+  std::vector<double> bearings;
+  for (int degrees = 0; degrees < 360; degrees += 5) {
+    const double bearing = degrees * std::numbers::pi / 180.0;  // anticlockwise from ahead
+    bearings.push_back(bearing);
+    const Vec2 at = snapshot.ego.pose.ToWorld({12.0 * std::cos(bearing), 12.0 * std::sin(bearing)});
+    snapshot.props.push_back(
+        {PropKind::kWall, {at, snapshot.ego.pose.heading + bearing}, 0.3, 0.6, 3.0});
+  }
+  const std::vector<CameraImage> images = Renderer().Render(snapshot, SmallRig());
+  MaybeWriteSamples("posts", snapshot, images);
+  for (const double bearing : bearings) {
+    const Vec2 at = snapshot.ego.pose.ToWorld({12.0 * std::cos(bearing), 12.0 * std::sin(bearing)});
+    int seen_by = 0;
+    for (const CameraImage& image : images) {
+      const auto p = Project(image, ToEgo(snapshot.ego, {at.x, at.y, 1.6}));
+      if (!p || !Inside(image, *p)) continue;
+      seen_by +=
+          image.semantic[Index(image, static_cast<int>(p->column), static_cast<int>(p->row))] ==
+          static_cast<std::uint8_t>(SemanticClass::kWall);
+    }
+    EXPECT_GE(seen_by, 1) << "no camera sees the post at " << bearing * 180.0 / std::numbers::pi
+                          << " degrees";
+  }
+}
+
+TEST(Camera, NightIsDarkerThanNoon) {
+  const SceneSnapshot noon = BusyStreet(*Bench2DriveWeather(0));
+  const SceneSnapshot night = BusyStreet(*Bench2DriveWeather(19));
+  const std::vector<CameraImage> noon_images = Renderer().Render(noon, SmallRig());
+  const std::vector<CameraImage> night_images = Renderer().Render(night, SmallRig());
+  const double noon_luminance = MeanLuminance(noon_images);
+  const double night_luminance = MeanLuminance(night_images);
+  std::printf("mean luminance of the six cameras: noon %.1f, night %.1f (of 255)\n", noon_luminance,
+              night_luminance);
+  EXPECT_GT(noon_luminance, 60.0);
+  EXPECT_LT(night_luminance, 0.4 * noon_luminance);
+}
+
+TEST(Camera, EveryBench2DriveWeatherLooksDifferent) {
+  const std::vector<int> ids = Bench2DriveWeatherIds();
+  ASSERT_EQ(ids.size(), 23u);
+  std::vector<CameraSpec> rig = SmallRig();
+  rig.resize(1);
+  std::vector<std::vector<std::uint8_t>> pictures;
+  for (const int id : ids) {
+    pictures.push_back(Renderer().Render(BusyStreet(*Bench2DriveWeather(id)), rig)[0].bgra);
+  }
+  for (std::size_t a = 0; a < pictures.size(); ++a) {
+    for (std::size_t b = a + 1; b < pictures.size(); ++b) {
+      double difference = 0.0;
+      for (std::size_t i = 0; i < pictures[a].size(); ++i) {
+        difference += std::abs(pictures[a][i] - pictures[b][i]);
+      }
+      difference /= static_cast<double>(pictures[a].size());
+      EXPECT_GT(difference, 1.0) << "weathers " << ids[a] << " and " << ids[b];
+    }
+  }
+}
+
+TEST(Camera, TheSameSnapshotRendersToIdenticalBytes) {
+  WeatherParameters rain = *Bench2DriveWeather(8);
+  const SceneSnapshot snapshot = BusyStreet(rain);
+  const std::vector<CameraImage> a = Renderer().Render(snapshot, SmallRig());
+  const std::vector<CameraImage> b = Renderer().Render(snapshot, SmallRig());
+  CameraRenderer second(Town(), {});
+  const std::vector<CameraImage> c = second.Render(snapshot, SmallRig());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].bgra, b[i].bgra) << a[i].id;
+    EXPECT_EQ(a[i].semantic, b[i].semantic) << a[i].id;
+    EXPECT_EQ(a[i].depth, b[i].depth) << a[i].id;
+    EXPECT_EQ(a[i].bgra, c[i].bgra) << a[i].id;
+  }
+}
+
+TEST(Camera, WritesTheSamplePictureSet) {
+  const SceneSnapshot noon = BusyStreet(*Bench2DriveWeather(0));
+  MaybeWriteSamples("noon", noon, Renderer().Render(noon, SmallRig()));
+  const SceneSnapshot night = BusyStreet(*Bench2DriveWeather(19));
+  MaybeWriteSamples("night", night, Renderer().Render(night, SmallRig()));
+  if (std::getenv("LOOPBENCH_CAMERA_SAMPLES") == nullptr) {
+    GTEST_SKIP() << "set LOOPBENCH_CAMERA_SAMPLES to a folder to write the sample pictures";
+  }
+}
+
+std::string RefusalOf(const std::vector<CameraSpec>& rig) {
+  try {
+    CheckRig(rig);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(Camera, BadRigsAreRefusedWithAMessage) {
+  auto one = [](auto change) {
+    std::vector<CameraSpec> rig = SmallRig();
+    change(rig[2]);
+    return rig;
+  };
+  EXPECT_NE(RefusalOf(one([](CameraSpec& c) { c.width = 0; })).find("must be positive"),
+            std::string::npos);
+  EXPECT_NE(RefusalOf(one([](CameraSpec& c) { c.height = -5; })).find("CAM_FRONT_RIGHT"),
+            std::string::npos);
+  EXPECT_NE(RefusalOf(one([](CameraSpec& c) { c.width = 100000; })).find("above the limit"),
+            std::string::npos);
+  EXPECT_NE(RefusalOf(one([](CameraSpec& c) { c.fov = 0.0; })).find("outside (0, 180)"),
+            std::string::npos);
+  EXPECT_NE(RefusalOf(one([](CameraSpec& c) { c.fov = 180.0; })).find("outside (0, 180)"),
+            std::string::npos);
+  EXPECT_NE(RefusalOf(one([](CameraSpec& c) { c.fov = std::nan(""); })).find("field of view"),
+            std::string::npos);
+  EXPECT_NE(RefusalOf(one([](CameraSpec& c) {
+              c.yaw = std::numeric_limits<double>::infinity();
+            })).find("not finite"),
+            std::string::npos);
+  std::vector<CameraSpec> nine = SmallRig();
+  nine.insert(nine.end(), nine.begin(), nine.begin() + 3);
+  EXPECT_NE(RefusalOf(nine).find("9 cameras requested, at most 8"), std::string::npos);
+  EXPECT_NE(RefusalOf({}).find("no camera"), std::string::npos);
+  EXPECT_EQ(RefusalOf(SmallRig()), "");
+  EXPECT_EQ(RefusalOf(Bench2DriveCameraRig()), "");
+  // The renderer refuses the same rigs before drawing anything.
+  EXPECT_THROW(Renderer().SetRig(nine), InputError);
+  EXPECT_THROW(Renderer().Render(EgoNorthbound(), one([](CameraSpec& c) { c.fov = 200.0; })),
+               InputError);
+}
+
+TEST(Camera, WeatherTableMatchesBench2DrivesFile) {
+  const std::filesystem::path file =
+      std::filesystem::path(LOOPBENCH_SHARED_DATA) / "bench2drive" / "weather.xml";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string xml = text.str();
+  const std::regex case_re(R"re(<case weather_id="(\d+)">\s*<weather([^>]*)/>)re");
+  auto attribute = [](const std::string& attributes, const std::string& name) {
+    const std::regex re(name + R"re(="([-0-9.]+)")re");
+    std::smatch match;
+    EXPECT_TRUE(std::regex_search(attributes, match, re)) << name;
+    return std::stod(match[1]);
+  };
+  int cases = 0;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), case_re);
+       it != std::sregex_iterator(); ++it) {
+    ++cases;
+    const int id = std::stoi((*it)[1]);
+    const std::string attributes = (*it)[2];
+    const auto weather = Bench2DriveWeather(id);
+    ASSERT_TRUE(weather.has_value()) << id;
+    EXPECT_EQ(weather->cloudiness, attribute(attributes, "cloudiness")) << id;
+    EXPECT_EQ(weather->precipitation, attribute(attributes, "precipitation")) << id;
+    EXPECT_EQ(weather->precipitation_deposits, attribute(attributes, "precipitation_deposits"));
+    EXPECT_EQ(weather->wetness, attribute(attributes, "wetness")) << id;
+    EXPECT_EQ(weather->wind_intensity, attribute(attributes, "wind_intensity")) << id;
+    EXPECT_EQ(weather->sun_azimuth_angle, attribute(attributes, "sun_azimuth_angle")) << id;
+    EXPECT_EQ(weather->sun_altitude_angle, attribute(attributes, "sun_altitude_angle")) << id;
+    EXPECT_EQ(weather->fog_density, attribute(attributes, "fog_density")) << id;
+  }
+  EXPECT_EQ(cases, 23);
+}
+
+TEST(Camera, MosaicTilesSixCamerasAndTheBev) {
+  std::vector<CameraSpec> rig = SmallRig();
+  const std::vector<CameraImage> images = Renderer().Render(EgoNorthbound(), rig);
+  const BgrImage bev{100, 100, std::vector<std::uint8_t>(100 * 100 * 3, 200)};
+  const BgrImage mosaic = ComposeMosaic(images, bev, {}, {320, MosaicLayout{}.order});
+  EXPECT_EQ(mosaic.width, 3 * 320 + 2 * 180);
+  EXPECT_EQ(mosaic.height, 2 * 180);
+  // CAM_FRONT is the middle top tile: its bottom-middle pixel is the road ahead.
+  const std::size_t road =
+      3 * (static_cast<std::size_t>(170) * static_cast<std::size_t>(mosaic.width) + 480);
+  const std::size_t front = 4 * Index(images[0], 160, 170);
+  EXPECT_NEAR(mosaic.bgr[road], images[0].bgra[front], 12);
+  const std::filesystem::path video = std::filesystem::temp_directory_path() /
+                                      ("loopbench_mosaic_" + std::to_string(getpid()) + ".avi");
+  {
+    VideoWriter writer(video, 20.0);
+    writer.Write(mosaic);
+    writer.Write(mosaic);
+    EXPECT_EQ(writer.frames(), 2);
+    EXPECT_THROW(writer.Write(bev), std::invalid_argument);
+  }
+  EXPECT_GT(std::filesystem::file_size(video), 1000u);
+  std::filesystem::remove(video);
+}
+
+}  // namespace
+}  // namespace loopbench::render
