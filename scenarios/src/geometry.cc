@@ -116,7 +116,8 @@ std::vector<Vec2> FollowLane(const routes::RoadNetwork& network, int lane, doubl
   }
   if (points.size() == 1) {
     const routes::Lane& l = network.lanes()[static_cast<size_t>(lane)];
-    points.push_back(points.front() + UnitVector(PolylineAt(l.shape, ArcLengths(l.shape), s).heading));
+    points.push_back(points.front() +
+                     UnitVector(PolylineAt(l.shape, ArcLengths(l.shape), s).heading));
   }
   return points;
 }
@@ -192,8 +193,8 @@ double RouteGeometry::DistanceAfter(Vec2 p, double s) const {
   return best;
 }
 
-bool BoxesOverlap(const Pose2& a, double a_length, double a_width, const Pose2& b,
-                  double b_length, double b_width, double tolerance) {
+bool BoxesOverlap(const Pose2& a, double a_length, double a_width, const Pose2& b, double b_length,
+                  double b_width, double tolerance) {
   // Separating axis test over the four box axes.
   const Vec2 axes[4] = {a.Forward(), a.Left(), b.Forward(), b.Left()};
   const Vec2 d = b.position - a.position;

@@ -34,9 +34,9 @@ class Path {
 /// A point on a lane.
 struct LanePoint {
   int lane{-1};
-  double s{0.0};     ///< m along the lane.
+  double s{0.0};      ///< m along the lane.
   double right{0.0};  ///< m to the right of the centre line.
-  Pose2 pose;        ///< The centre-line point, lane heading.
+  Pose2 pose;         ///< The centre-line point, lane heading.
 };
 
 LanePoint ProjectOnLane(const routes::RoadNetwork& network, int lane, Vec2 p);
@@ -77,7 +77,7 @@ class RouteGeometry {
 };
 
 /// True when two oriented boxes overlap by more than `tolerance` m.
-bool BoxesOverlap(const Pose2& a, double a_length, double a_width, const Pose2& b,
-                  double b_length, double b_width, double tolerance = 0.05);
+bool BoxesOverlap(const Pose2& a, double a_length, double a_width, const Pose2& b, double b_length,
+                  double b_width, double tolerance = 0.05);
 
 }  // namespace loopbench::scenarios

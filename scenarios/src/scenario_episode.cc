@@ -14,6 +14,7 @@
 #include "loopbench/common/error.h"
 #include "loopbench/common/random.h"
 #include "loopbench/routes/route_planner.h"
+
 #include "geometry.h"
 #include "scenario_schema.h"
 #include "value.h"
@@ -60,8 +61,8 @@ struct Motion {
   bool done{false};
   Path path;
   double s{0.0};
-  double end_s{kInf};      ///< Done at this arc length.
-  double end_time{kInf};   ///< Done at this time (s since start).
+  double end_s{kInf};     ///< Done at this arc length.
+  double end_time{kInf};  ///< Done at this time (s since start).
   double elapsed{0.0};
   double lateral_from{0.0};  ///< m right of the path, blended to lateral_to over [s0, s1].
   double lateral_to{0.0};
@@ -277,9 +278,9 @@ struct ScenarioEpisode::Impl {
       return;
     }
     throw InputError(mark.file,
-                     mark.line > 0 ? "line " + std::to_string(mark.line) + ":" +
-                                         std::to_string(mark.column)
-                                   : "",
+                     mark.line > 0
+                         ? "line " + std::to_string(mark.line) + ":" + std::to_string(mark.column)
+                         : "",
                      message);
   }
 
@@ -448,8 +449,7 @@ struct ScenarioEpisode::Impl {
         if (at < 0.0 || at > route.length()) {
           // Beyond the route: snap the straight extrapolation to a lane going the same way.
           const auto nearest = network.NearestLane(base, routes::LaneType::kDriving);
-          if (!nearest || nearest->distance > 3.0 ||
-              std::fabs(nearest->heading_difference) > 0.5) {
+          if (!nearest || nearest->distance > 3.0 || std::fabs(nearest->heading_difference) > 0.5) {
             throw ResolveError(placement.mark, where + " is off the route (length " +
                                                    Format(route.length()) +
                                                    " m) and no lane continues it there");
@@ -497,9 +497,9 @@ struct ScenarioEpisode::Impl {
       SourceMark mark;
     };
     std::vector<Box> boxes;
-    const Pose2 ego_pose = ego_start ? *ego_start
-                                     : (route.route().points.empty() ? Pose2{}
-                                                                     : route.route().points[0].pose);
+    const Pose2 ego_pose =
+        ego_start ? *ego_start
+                  : (route.route().points.empty() ? Pose2{} : route.route().points[0].pose);
     boxes.push_back({"the ego at its start", ego_pose, 4.89, 2.12, scenario->trigger.mark});
     for (const ActorRuntime& actor : actors) {
       if (actor.marker || !actor.decl) continue;
@@ -508,10 +508,11 @@ struct ScenarioEpisode::Impl {
         if (other.name.starts_with("the ego") && !at_start) continue;
         if (BoxesOverlap(actor.spawn.pose, actor.spawn.length, actor.spawn.width, other.pose,
                          other.length, other.width)) {
-          Report(actor.decl->spawn.mark,
-                 "actor '" + actor.decl->name + "' overlaps " +
-                     (other.name.starts_with("the ego") ? other.name : "actor '" + other.name + "'") +
-                     " at its spawn point");
+          Report(
+              actor.decl->spawn.mark,
+              "actor '" + actor.decl->name + "' overlaps " +
+                  (other.name.starts_with("the ego") ? other.name : "actor '" + other.name + "'") +
+                  " at its spawn point");
         }
       }
       boxes.push_back({actor.decl->name, actor.spawn.pose, actor.spawn.length, actor.spawn.width,
@@ -554,9 +555,9 @@ struct ScenarioEpisode::Impl {
               condition.kind == Kind::kEgoNear ? amount : amount * route.MaxSpeedLimit();
           if (closest >= reach) {
             ok = false;
-            Report(condition.mark,
-                   "trigger can never fire: the route passes no closer than " + Format(closest) +
-                       " m to its point (needs < " + Format(reach) + " m)");
+            Report(condition.mark, "trigger can never fire: the route passes no closer than " +
+                                       Format(closest) + " m to its point (needs < " +
+                                       Format(reach) + " m)");
           }
         });
         return ok;
@@ -706,8 +707,8 @@ struct ScenarioEpisode::Impl {
     const Pose2 source = Resolve(b.args.points.at("source"), ego_pose);
     const Pose2 sink = Resolve(b.args.points.at("sink"), ego_pose);
     try {
-      const DenseRoute path = routes::PlanRoute(network, {source.position, sink.position},
-                                                b.mark.ToString());
+      const DenseRoute path =
+          routes::PlanRoute(network, {source.position, sink.position}, b.mark.ToString());
       std::vector<Vec2> path_points;
       for (const RoutePoint& point : path.points) path_points.push_back(point.pose.position);
       if (path_points.size() >= 2) return Path(std::move(path_points));
@@ -790,8 +791,8 @@ struct ScenarioEpisode::Impl {
         motion.actor_target = Resolve(b.args.points.at("actor_target"), &ego.pose).position;
         motion.ego_target = Resolve(b.args.points.at("ego_target"), &ego.pose).position;
         try {
-          const DenseRoute path = routes::PlanRoute(network, {pose.position, motion.actor_target},
-                                                    b.mark.ToString());
+          const DenseRoute path =
+              routes::PlanRoute(network, {pose.position, motion.actor_target}, b.mark.ToString());
           std::vector<Vec2> path_points;
           for (const RoutePoint& p : path.points) path_points.push_back(p.pose.position);
           motion.path = Path(path_points);
@@ -842,7 +843,8 @@ struct ScenarioEpisode::Impl {
            s -= f.random.Uniform(f.gap_min, f.gap_max + 1e-9)) {
         positions.push_back(s);
       }
-      for (auto it = positions.rbegin(); it != positions.rend(); ++it) SpawnFlowActor(flow_index, *it);
+      for (auto it = positions.rbegin(); it != positions.rend(); ++it)
+        SpawnFlowActor(flow_index, *it);
     }
   }
 
@@ -1206,7 +1208,8 @@ struct ScenarioEpisode::Impl {
       const Pose2 pose = m.PoseAt(m.s);
       actor.state.velocity = (pose.position - actor.state.pose.position) * (1.0 / kTickSeconds);
       actor.state.pose = pose;
-      if (world && !actor.state.id.is_null()) world->Move(actor.state.id, pose, actor.state.velocity);
+      if (world && !actor.state.id.is_null())
+        world->Move(actor.state.id, pose, actor.state.velocity);
       if (travelled >= m.end_s || m.elapsed >= m.end_time - 1e-9) {
         if (m.then_speed > 0.0) {
           // cut_in's follow-up: go on along the lane.
@@ -1237,7 +1240,8 @@ struct ScenarioEpisode::Impl {
         if (index < 0) continue;
         const ActorRuntime& ev = actors[static_cast<size_t>(index)];
         if (!ev.state.visible) continue;
-        const bool ego_ahead = Dot(ev.state.pose.Forward(), ego.pose.position - ev.state.pose.position) > 0.0;
+        const bool ego_ahead =
+            Dot(ev.state.pose.Forward(), ego.pose.position - ev.state.pose.position) > 0.0;
         events.push_back({"yield_to_emergency_vehicle", ego_ahead, kScenarioPenalty,
                           ego_ahead ? "the ego stayed ahead of the emergency vehicle"
                                     : "the ego let the emergency vehicle pass"});
@@ -1285,7 +1289,8 @@ struct ScenarioEpisode::Impl {
     for (const NoiseSource& source : noise) {
       for (size_t p = 0; p < source.points.size(); ++p) {
         if (Distance(ego.pose.position, source.points[p]) > source.radius) continue;
-        result.throttle_noise += Gaussian(source.signs[p] * source.throttle_mean, source.throttle_std);
+        result.throttle_noise +=
+            Gaussian(source.signs[p] * source.throttle_mean, source.throttle_std);
         result.steer_noise += Gaussian(source.signs[p] * source.steer_mean, source.steer_std);
       }
     }

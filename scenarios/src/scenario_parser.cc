@@ -9,6 +9,7 @@
 
 #include "loopbench/common/error.h"
 #include "loopbench/scenarios/scenario_file.h"
+
 #include "scenario_schema.h"
 #include "value.h"
 
@@ -60,8 +61,8 @@ class Parser {
     for (const auto& entry : map) {
       const std::string key = entry.first.Scalar();
       if (!allowed.contains(key)) {
-        Error(entry.first, "unknown key '" + key + "' in " + what + " (allowed: " +
-                               Join(allowed) + ")");
+        Error(entry.first,
+              "unknown key '" + key + "' in " + what + " (allowed: " + Join(allowed) + ")");
       }
     }
     return true;
@@ -147,8 +148,9 @@ class Parser {
       }
       return placement;
     }
-    if (!Keys(node, {"from", "actor", "point", "at", "s", "lane", "lateral", "side", "heading",
-                     "junction", "stop_at_junction"},
+    if (!Keys(node,
+              {"from", "actor", "point", "at", "s", "lane", "lateral", "side", "heading",
+               "junction", "stop_at_junction"},
               what)) {
       return placement;
     }
@@ -216,9 +218,17 @@ class Parser {
   Condition ParseCondition(const YAML::Node& node) {
     Condition condition;
     condition.mark = Mark(node);
-    static const std::set<std::string> kKinds = {
-        "ego_near", "ego_time_to_arrival", "time", "ego_drove", "ego_passed",
-        "ego_left_junction", "actor_near_ego", "actor_done", "actor_ahead_of_ego", "all", "any"};
+    static const std::set<std::string> kKinds = {"ego_near",
+                                                 "ego_time_to_arrival",
+                                                 "time",
+                                                 "ego_drove",
+                                                 "ego_passed",
+                                                 "ego_left_junction",
+                                                 "actor_near_ego",
+                                                 "actor_done",
+                                                 "actor_ahead_of_ego",
+                                                 "all",
+                                                 "any"};
     std::set<std::string> allowed = kKinds;
     allowed.insert("delay");
     if (!Keys(node, allowed, "a condition")) return condition;
@@ -491,10 +501,10 @@ class Parser {
   /// The top level of a scenario file.
   void ParseDocument(const YAML::Node& root, Scenario* scenario) {
     static const std::set<std::string> kTopKeys = {
-        "name",   "type",   "extends",     "description", "abilities", "town",
-        "keypoints", "weather", "parameters", "trigger", "ego", "points",
-        "actors", "background", "behaviour", "end", "timeout", "criteria",
-        "background_vehicles"};
+        "name", "type",      "extends",  "description",        "abilities",
+        "town", "keypoints", "weather",  "parameters",         "trigger",
+        "ego",  "points",    "actors",   "background",         "behaviour",
+        "end",  "timeout",   "criteria", "background_vehicles"};
     if (!Keys(root, kTopKeys, "a scenario")) return;
     for (const auto& entry : root) scenario->key_marks[entry.first.Scalar()] = Mark(entry.first);
     if (root["extends"]) {
@@ -660,12 +670,12 @@ class Parser {
 
   void ParseExtends(const YAML::Node& root, Scenario* scenario) {
     static const std::set<std::string> kRouteKeys = {
-        "name", "extends", "description", "town", "keypoints", "weather",
+        "name",    "extends",    "description",        "town", "keypoints", "weather",
         "trigger", "parameters", "background_vehicles"};
     for (const auto& entry : root) {
       if (!kRouteKeys.contains(entry.first.Scalar())) {
-        Error(entry.first, "a file that extends a type may only set " + Join(kRouteKeys) +
-                               "; '" + entry.first.Scalar() + "' belongs in the type");
+        Error(entry.first, "a file that extends a type may only set " + Join(kRouteKeys) + "; '" +
+                               entry.first.Scalar() + "' belongs in the type");
       }
     }
     const std::string type = Word(root["extends"], "extends");
@@ -753,8 +763,8 @@ Scenario ParseScenarioFile(const std::filesystem::path& file, std::vector<Diagno
   try {
     root = YAML::LoadFile(file.string());
   } catch (const YAML::ParserException& error) {
-    diagnostics->push_back(
-        {{file.string(), error.mark.line + 1, error.mark.column + 1}, "malformed YAML: " + error.msg});
+    diagnostics->push_back({{file.string(), error.mark.line + 1, error.mark.column + 1},
+                            "malformed YAML: " + error.msg});
     return scenario;
   }
   Parser parser(file.string(), diagnostics);
@@ -765,8 +775,8 @@ Scenario ParseScenarioFile(const std::filesystem::path& file, std::vector<Diagno
     try {
       node = YAML::Load(text);
     } catch (const YAML::Exception& error) {
-      diagnostics->push_back({{file.string(), 0, 0},
-                              "parameter '" + name + "' = '" + text + "': " + error.what()});
+      diagnostics->push_back(
+          {{file.string(), 0, 0}, "parameter '" + name + "' = '" + text + "': " + error.what()});
       continue;
     }
     Parser override_parser("parameter " + name, diagnostics);
@@ -784,9 +794,9 @@ Scenario LoadScenario(const std::filesystem::path& file, const ParameterOverride
     for (size_t i = 1; i < diagnostics.size(); ++i) reason += "\n" + diagnostics[i].ToString();
     const auto& where = diagnostics.front().where;
     throw InputError(where.file,
-                     where.line > 0 ? "line " + std::to_string(where.line) + ":" +
-                                          std::to_string(where.column)
-                                    : "",
+                     where.line > 0
+                         ? "line " + std::to_string(where.line) + ":" + std::to_string(where.column)
+                         : "",
                      reason);
   }
   return scenario;

@@ -88,9 +88,7 @@ const std::vector<BehaviourSpec>& BehaviourSpecs() {
         {"throttle_std", T::kNumber},
         {"steer_mean", T::kNumber},
         {"steer_std", T::kNumber}}},
-      {"criterion",
-       K::kCriterion,
-       {{"wrong_direction", T::kWord, true, {"on", "off"}}}},
+      {"criterion", K::kCriterion, {{"wrong_direction", T::kWord, true, {"on", "off"}}}},
   };
   return kSpecs;
 }
@@ -170,13 +168,25 @@ std::string DefaultModel(const std::string& kind) {
 
 Footprint DefaultFootprint(const std::string& model) {
   static const std::map<std::string, Footprint> kFootprints = {
-      {"car", {4.5, 1.9}},          {"parked_car", {4.5, 1.9}},   {"van", {5.2, 2.1}},
-      {"truck", {8.0, 2.5}},        {"bus", {11.0, 2.6}},         {"police", {5.0, 2.0}},
-      {"ambulance", {6.4, 2.4}},    {"firetruck", {8.6, 2.6}},    {"bicycle", {1.8, 0.7}},
-      {"pedestrian", {0.5, 0.5}},   {"cone", {0.4, 0.4}},         {"warning_sign", {0.8, 2.4}},
-      {"warning_accident", {0.6, 1.2}}, {"warning_construction", {0.6, 1.2}},
-      {"debris", {2.0, 2.0}},       {"advertisement", {0.6, 2.0}}, {"container", {2.4, 6.0}},
-      {"vending_machine", {0.9, 1.1}}, {"barrier", {0.5, 2.0}},
+      {"car", {4.5, 1.9}},
+      {"parked_car", {4.5, 1.9}},
+      {"van", {5.2, 2.1}},
+      {"truck", {8.0, 2.5}},
+      {"bus", {11.0, 2.6}},
+      {"police", {5.0, 2.0}},
+      {"ambulance", {6.4, 2.4}},
+      {"firetruck", {8.6, 2.6}},
+      {"bicycle", {1.8, 0.7}},
+      {"pedestrian", {0.5, 0.5}},
+      {"cone", {0.4, 0.4}},
+      {"warning_sign", {0.8, 2.4}},
+      {"warning_accident", {0.6, 1.2}},
+      {"warning_construction", {0.6, 1.2}},
+      {"debris", {2.0, 2.0}},
+      {"advertisement", {0.6, 2.0}},
+      {"container", {2.4, 6.0}},
+      {"vending_machine", {0.9, 1.1}},
+      {"barrier", {0.5, 2.0}},
   };
   const auto it = kFootprints.find(model);
   return it == kFootprints.end() ? Footprint{4.5, 1.9} : it->second;

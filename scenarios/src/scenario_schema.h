@@ -39,7 +39,7 @@ const std::vector<HookSpec>& HookSpecs();
 const HookSpec* FindHook(const std::string& name);
 
 /// The words `lane:` takes in a placement.
-inline const std::set<std::string> kLaneWords = {"route",    "right",   "left",    "opposite",
+inline const std::set<std::string> kLaneWords = {"route",    "right",   "left",      "opposite",
                                                  "sidewalk", "parking", "rightmost", "bike"};
 
 /// Actor kinds and the models each takes; the first-listed default is DefaultModel.

@@ -44,12 +44,14 @@ std::vector<Diagnostic> ScenarioValidator::Check(const Scenario& scenario, std::
     net = routes::ResolveTown(std::filesystem::is_regular_file(relative) ? relative.string()
                                                                          : scenario.town);
   } catch (const InputError& error) {
-    diagnostics.push_back({mark("town"), "unknown town '" + scenario.town + "': " + error.reason()});
+    diagnostics.push_back(
+        {mark("town"), "unknown town '" + scenario.town + "': " + error.reason()});
     return diagnostics;
   }
   auto& network = cache_->networks[net];
   try {
-    if (!network) network = std::make_shared<const routes::RoadNetwork>(routes::RoadNetwork::Load(net));
+    if (!network)
+      network = std::make_shared<const routes::RoadNetwork>(routes::RoadNetwork::Load(net));
   } catch (const InputError& error) {
     diagnostics.push_back({mark("town"), "town '" + scenario.town + "': " + error.reason()});
     return diagnostics;
@@ -83,8 +85,8 @@ const std::map<std::string, std::set<std::string>>& TypeTags() {
                                         "source_dist_interval"};
     const std::set<std::string> turn = {"flow_speed", "source_dist_interval"};
     for (const char* t : {"Accident", "ConstructionObstacle", "ParkedObstacle"}) tags[t] = obstacle;
-    for (const char* t : {"AccidentTwoWays", "ConstructionObstacleTwoWays",
-                          "ParkedObstacleTwoWays", "VehicleOpensDoorTwoWays"}) {
+    for (const char* t : {"AccidentTwoWays", "ConstructionObstacleTwoWays", "ParkedObstacleTwoWays",
+                          "VehicleOpensDoorTwoWays"}) {
       tags[t] = two_ways;
     }
     tags["VehicleOpensDoorTwoWays"].insert("direction");
@@ -101,10 +103,10 @@ const std::map<std::string, std::set<std::string>>& TypeTags() {
     tags["CrossingBicycleFlow"] = {"start_actor_flow", "flow_speed", "source_dist_interval"};
     tags["OppositeVehicleRunningRedLight"] = {"direction"};
     tags["OppositeVehicleTakingPriority"] = {"direction"};
-    for (const char* t : {"SignalizedJunctionLeftTurn", "NonSignalizedJunctionLeftTurn",
-                          "SignalizedJunctionRightTurn", "NonSignalizedJunctionRightTurn",
-                          "SignalizedJunctionLeftTurnEnterFlow",
-                          "NonSignalizedJunctionLeftTurnEnterFlow"}) {
+    for (const char* t :
+         {"SignalizedJunctionLeftTurn", "NonSignalizedJunctionLeftTurn",
+          "SignalizedJunctionRightTurn", "NonSignalizedJunctionRightTurn",
+          "SignalizedJunctionLeftTurnEnterFlow", "NonSignalizedJunctionLeftTurnEnterFlow"}) {
       tags[t] = turn;
     }
     for (const char* t : {"EnterActorFlow", "InterurbanActorFlow", "InterurbanAdvancedActorFlow",
@@ -136,7 +138,9 @@ ParameterOverrides MapBench2DriveParameters(const std::string& type,
     if (a.contains("value")) {
       overrides[child.tag] = a.at("value");
     } else if (a.contains("from") && a.contains("to")) {
-      overrides[child.tag] = "{from: " + a.at("from") + ", to: " + a.at("to") + "}";
+      // An interval is drawn anew for every spawn (flow gaps), so it stays two parameters.
+      overrides[child.tag + "_min"] = a.at("from");
+      overrides[child.tag + "_max"] = a.at("to");
     } else if (a.contains("x") && a.contains("y")) {
       // CARLA to net frame (DESIGN.md): x + offset, -y + offset.
       const double x = std::stod(a.at("x")) + net_offset.x;

@@ -115,9 +115,8 @@ class FormulaParser {
     const char c = text_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
       const size_t start = pos_;
-      while (pos_ < text_.size() &&
-             (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.' ||
-              text_[pos_] == 'e')) {
+      while (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) ||
+                                     text_[pos_] == '.' || text_[pos_] == 'e')) {
         ++pos_;
       }
       double number = 0.0;
@@ -172,6 +171,14 @@ Value ParseScalar(const std::string& text, const SourceMark& mark) {
     return Value(node);
   }
   if (text.find('$') != std::string::npos) return Value(FormulaParser(text, mark).Parse());
+  if (text.find_first_of("+-*/(") != std::string::npos) {
+    // Arithmetic without parameters ("2 + 20", "-0.425 * 3.5") is a formula too; anything
+    // else with such characters is a word (e.g. a colour "#a0-b0").
+    try {
+      return Value(FormulaParser(text, mark).Parse());
+    } catch (const ValueError&) {
+    }
+  }
   auto node = std::make_shared<ValueNode>();
   node->kind = ValueNode::Kind::kWord;
   node->text = text;

@@ -15,8 +15,18 @@
 namespace loopbench::scenarios {
 
 struct ValueNode {
-  enum class Kind { kNumber, kWord, kParameter, kRange, kAdd, kSubtract, kMultiply, kDivide,
-                    kNegate, kCall };
+  enum class Kind {
+    kNumber,
+    kWord,
+    kParameter,
+    kRange,
+    kAdd,
+    kSubtract,
+    kMultiply,
+    kDivide,
+    kNegate,
+    kCall
+  };
   Kind kind{Kind::kNumber};
   double number{0.0};
   std::string text;  ///< kWord: the word; kParameter: the name; kCall: the function.
@@ -56,7 +66,9 @@ struct Sampled {
 class Evaluator {
  public:
   explicit Evaluator(std::uint64_t seed) : random_(seed) {}
-  void SetParameter(const std::string& name, Sampled value) { parameters_[name] = std::move(value); }
+  void SetParameter(const std::string& name, Sampled value) {
+    parameters_[name] = std::move(value);
+  }
   const std::map<std::string, Sampled>& parameters() const { return parameters_; }
 
   /// Number or word; a range is sampled the first time it is evaluated.

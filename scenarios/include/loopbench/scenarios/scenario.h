@@ -105,16 +105,16 @@ struct Arguments {
 /// One node of a behaviour tree.
 struct Behaviour {
   enum class Kind {
-    kSequence,       ///< Children one after another.
-    kParallel,       ///< Children together; done when all are done.
-    kRace,           ///< Children together; done when one is done.
-    kWait,           ///< Until `condition` holds.
-    kAppear,         ///< Hidden actors appear at their spawn.
-    kRemove,         ///< Actors are removed.
-    kStop,           ///< Actors stop where they are (hand brake).
-    kKeepVelocity,   ///< Straight along the heading at `speed` m/s (walkers, KeepVelocity).
-    kDrive,          ///< Follow the lane (or `target`) at `speed` m/s (BasicAgent, constant velocity).
-    kCutIn,          ///< One lane change towards `direction`, then keep going.
+    kSequence,      ///< Children one after another.
+    kParallel,      ///< Children together; done when all are done.
+    kRace,          ///< Children together; done when one is done.
+    kWait,          ///< Until `condition` holds.
+    kAppear,        ///< Hidden actors appear at their spawn.
+    kRemove,        ///< Actors are removed.
+    kStop,          ///< Actors stop where they are (hand brake).
+    kKeepVelocity,  ///< Straight along the heading at `speed` m/s (walkers, KeepVelocity).
+    kDrive,  ///< Follow the lane (or `target`) at `speed` m/s (BasicAgent, constant velocity).
+    kCutIn,  ///< One lane change towards `direction`, then keep going.
     kSyncArrival,    ///< Speed set so that actor and ego reach their targets together.
     kChaseEgo,       ///< Ego speed + `speed_over_ego`, tailgating when blocked (emergency vehicle).
     kActorFlow,      ///< Cars or bicycles from `source` to `sink` every U(gap) m.
@@ -137,9 +137,9 @@ struct Behaviour {
 /// when the scenario triggers, `hidden` ones when an `appear` behaviour names them.
 struct ActorDecl {
   std::string name;
-  std::string kind;    ///< vehicle, emergency, bicycle, pedestrian, static.
-  std::string model;   ///< e.g. car, van, police, ambulance, cone, warning_sign, debris.
-  std::string colour;  ///< Free text for the cameras ("red", "#a0a0a0"); empty: default.
+  std::string kind;     ///< vehicle, emergency, bicycle, pedestrian, static.
+  std::string model;    ///< e.g. car, van, police, ambulance, cone, warning_sign, debris.
+  std::string colour;   ///< Free text for the cameras ("red", "#a0a0a0"); empty: default.
   Value length, width;  ///< m; empty: the kind's default.
   Placement spawn;
   std::string appear{"start"};  ///< start, trigger, hidden.
@@ -172,7 +172,7 @@ struct Scenario {
   std::vector<Vec2> keypoints;         ///< Net frame; empty in a template.
   int weather{-1};                     ///< One of Bench2Drive's 23 weather ids; -1: default.
   std::vector<ParameterDecl> parameters;
-  Placement trigger;  ///< The trigger point T (default: the route start).
+  Placement trigger;                   ///< The trigger point T (default: the route start).
   std::optional<Placement> ego_start;  ///< Where the ego starts instead of the route start.
   std::map<std::string, Placement> points;
   std::vector<ActorDecl> actors;

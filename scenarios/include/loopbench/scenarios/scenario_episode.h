@@ -29,7 +29,7 @@ struct ActorSpawn {
   std::string colour;  ///< As written; empty: default.
   bool emergency{false};
   bool lights_on{false};
-  Pose2 pose;  ///< Footprint centre.
+  Pose2 pose;          ///< Footprint centre.
   double length{4.5};  ///< m.
   double width{1.9};   ///< m.
 };
@@ -38,9 +38,9 @@ struct ActorSpawn {
 /// evaluated arguments. `reset` undoes every hook of the scenario.
 struct BackgroundHook {
   std::string name;  ///< leave_space_in_front, set_max_speed, remove_road_lane, ...
-  std::map<std::string, double> numbers;      ///< SI except set_max_speed (km/h, as CARLA).
-  std::map<std::string, std::string> words;   ///< e.g. lane: right, active: false.
-  std::map<std::string, Vec2> points;         ///< e.g. leave_crossing_space point.
+  std::map<std::string, double> numbers;     ///< SI except set_max_speed (km/h, as CARLA).
+  std::map<std::string, std::string> words;  ///< e.g. lane: right, active: false.
+  std::map<std::string, Vec2> points;        ///< e.g. leave_crossing_space point.
 };
 
 /// What the scenario needs from the simulation. The runner implements it over sim::World;
@@ -87,9 +87,9 @@ struct ScenarioTickResult {
 /// One actor as the scenario sees it.
 struct ScenarioActorState {
   std::string name;
-  ActorId id;      ///< Null while hidden or after removal.
-  Pose2 pose;      ///< Spawn pose until it moves.
-  Vec2 velocity;   ///< m/s.
+  ActorId id;     ///< Null while hidden or after removal.
+  Pose2 pose;     ///< Spawn pose until it moves.
+  Vec2 velocity;  ///< m/s.
   double length{4.5};
   double width{1.9};
   bool visible{false};
@@ -111,8 +111,8 @@ class ScenarioEpisode {
 
   /// Every problem resolution found (the constructor throws the first); for validate.
   static std::vector<Diagnostic> Check(std::shared_ptr<const Scenario> scenario,
-                                       const routes::RoadNetwork& network,
-                                       const DenseRoute& route, std::uint64_t seed);
+                                       const routes::RoadNetwork& network, const DenseRoute& route,
+                                       std::uint64_t seed);
 
   /// Where the ego starts when the scenario moves it (ParkingExit), else nullopt.
   std::optional<Pose2> ego_start() const;

@@ -3,8 +3,8 @@
 // Reading and checking scenario files (docs/scenario_language.md).
 #pragma once
 
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -71,7 +71,8 @@ struct XmlParameter {
 };
 
 /// Maps a Bench2Drive route's `<scenario>` children onto the type's parameters: `<x value=v/>`
-/// gives "v", `<x from=a to=b/>` gives "{from: a, to: b}", a location `<x x= y= z=/>` gives
+/// gives x = "v", `<x from=a to=b/>` gives x_min = "a" and x_max = "b" (an interval Bench2Drive
+/// draws from anew for every spawn), a location `<x x= y= z=/>` gives
 /// "[x, y]" converted to the net frame with `net_offset`. `trigger_point` is left out (it
 /// positions T). Tags the Bench2Drive code ignores, or that the type does not take, are
 /// reported in `ignored` and left out, as Bench2Drive does.
