@@ -5,3 +5,13 @@ loopbench_add_test(routes_test
   LABEL unit)
 # The town tests read the net netconvert builds.
 add_dependencies(routes_test loopbench_towns)
+# import-town on CARLA's Town01 (about a second: one netconvert run).
+loopbench_add_test(routes_import_test
+  SOURCES import_town_test.cc
+  DEPS loopbench::routes
+  LABEL integration)
+# Every Bench2Drive/DOS route on every CARLA town of the shared data (imports eight maps).
+loopbench_add_test(routes_real_towns_report
+  SOURCES real_towns_report_test.cc
+  DEPS loopbench::routes
+  LABEL long)
