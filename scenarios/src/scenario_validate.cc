@@ -145,7 +145,8 @@ ParameterOverrides MapBench2DriveParameters(const std::string& type,
       // CARLA to net frame (DESIGN.md): x + offset, -y + offset.
       const double x = std::stod(a.at("x")) + net_offset.x;
       const double y = -std::stod(a.at("y")) + net_offset.y;
-      overrides[child.tag] = "[" + std::to_string(x) + ", " + std::to_string(y) + "]";
+      overrides[child.tag + "_x"] = std::to_string(x);
+      overrides[child.tag + "_y"] = std::to_string(y);
     } else if (ignored) {
       ignored->push_back(child.tag);
     }

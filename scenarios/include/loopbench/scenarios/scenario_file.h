@@ -73,7 +73,7 @@ struct XmlParameter {
 /// Maps a Bench2Drive route's `<scenario>` children onto the type's parameters: `<x value=v/>`
 /// gives x = "v", `<x from=a to=b/>` gives x_min = "a" and x_max = "b" (an interval Bench2Drive
 /// draws from anew for every spawn), a location `<x x= y= z=/>` gives
-/// "[x, y]" converted to the net frame with `net_offset`. `trigger_point` is left out (it
+/// x_x and x_y, converted to the net frame with `net_offset`. `trigger_point` is left out (it
 /// positions T). Tags the Bench2Drive code ignores, or that the type does not take, are
 /// reported in `ignored` and left out, as Bench2Drive does.
 ParameterOverrides MapBench2DriveParameters(const std::string& type,

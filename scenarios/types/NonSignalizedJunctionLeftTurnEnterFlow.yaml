@@ -1,0 +1,26 @@
+# Bench2Drive NonSignalizedJunctionLeftTurnEnterFlow (catalogue E6): left turn across an oncoming
+# flow that turns right into the road the ego enters; no lights.
+name: NonSignalizedJunctionLeftTurnEnterFlow
+type: NonSignalizedJunctionLeftTurnEnterFlow
+description: Oncoming cars turn right into the ego's exit road; cross and merge into it.
+abilities: [merging, traffic_signs]
+parameters:
+  flow_speed: {default: 20, unit: m/s}            # B2D 8-10
+  source_dist_interval_min: {default: 25, unit: m}  # B2D 16-24
+  source_dist_interval_max: {default: 50, unit: m}  # B2D 25-30
+  crossing: {default: 22, unit: m}  # straight across the junction, entry to the far side
+points:
+  entry: {from: junction_entry}
+  source: {point: entry, s: $crossing + 4 * $flow_speed, lane: opposite}
+  sink: {from: junction_exit, s: 2.5 * $flow_speed}
+background:
+  - change_opposite_behavior: {active: false}
+behaviour:
+  parallel:
+    - background: {handle_junction: {clear_junction: true, clear_ego_entry: true, remove_entries: true, remove_exits: true, extend_road_exit: 2 + 20}}
+    - actor_flow: {source: source, sink: sink, speed: $flow_speed, gap: [$source_dist_interval_min, $source_dist_interval_max]}
+    - sequence:
+        - background: {handle_junction: {stop_entries: true}}
+end: {ego_passed: {from: junction_exit, s: 10}}
+timeout: 240
+criteria: [scenario_timeout]
