@@ -235,7 +235,7 @@ Lighting LightingFor(const WeatherParameters& weather) {
   const double sun_strength = 0.72 * std::clamp(std::sin(elevation) * 2.5, 0.0, 1.0) *
                               (1.0 - 0.75 * cloud) * (1.0 - 0.3 * rain);
   light.sun_colour = Times(sky.sun, sun_strength);
-  const Colour night_ambient{0.075f, 0.08f, 0.12f};
+  const Colour night_ambient{0.10f, 0.105f, 0.14f};
   const Colour day_ambient{0.40f, 0.42f, 0.46f};
   light.ambient =
       Times(Mix(night_ambient, day_ambient, day), (1.0 + 0.25 * cloud) * (1.0 - 0.3 * rain));

@@ -387,7 +387,7 @@ class StaticBuilder {
         const double frontage = random_.Uniform(9.0, 18.0);
         const double depth = random_.Uniform(9.0, 16.0);
         const double floors = static_cast<double>(random_.UniformInt(2, 9));
-        const double setback = random_.Uniform(1.5, 4.0);
+        const double setback = random_.Uniform(2.5, 6.0);
         const Pose2 at = PoseAt(lane.shape, s + 0.5 * frontage);
         Footprint footprint{
             {at.ToWorld({0.0, -(0.5 * lane.width + setback + 0.5 * depth)}), at.heading},
@@ -444,13 +444,18 @@ class StaticBuilder {
       const double z0 = floor * 3.2 + 1.0;
       const double z1 = z0 + 1.3;
       for (const Face& face : faces) {
-        if (face.along < 1.2) continue;
-        const bool lit = random_.Uniform(0.0, 1.0) < 0.45;
-        mesh.SetMaterial(kGlass, SemanticClass::kBuilding, lit ? Shading::kWindow : Shading::kLit);
+        // 1.4 m windows in 2.4 m bays, centred on the face.
+        const int bays = static_cast<int>((2.0 * face.along - 1.0) / 2.4);
         const Vec2 c = face.normal * face.across;
-        const Vec2 a = pose.ToWorld(c - face.axis * (face.along - 0.8));
-        const Vec2 b = pose.ToWorld(c + face.axis * (face.along - 0.8));
-        mesh.Quad(P(a, z0), P(b, z0), P(b, z1), P(a, z1));
+        for (int bay = 0; bay < bays; ++bay) {
+          const double centre = (bay - 0.5 * (bays - 1)) * 2.4;
+          const bool lit = random_.Uniform(0.0, 1.0) < 0.4;
+          mesh.SetMaterial(kGlass, SemanticClass::kBuilding,
+                           lit ? Shading::kWindow : Shading::kLit);
+          const Vec2 a = pose.ToWorld(c + face.axis * (centre - 0.7));
+          const Vec2 b = pose.ToWorld(c + face.axis * (centre + 0.7));
+          mesh.Quad(P(a, z0), P(b, z0), P(b, z1), P(a, z1));
+        }
       }
     }
   }
@@ -576,11 +581,29 @@ Rgb ClothesColour(ActorId id, std::uint64_t part) {
   return kClothes[MixSeed(part, id.value) % std::size(kClothes)];
 }
 
-void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls) {
-  const Pose2& pose = actor.pose;
+// Beacons on the roof of an emergency vehicle with its lights on: red and blue, swapping
+// every 5 ticks.
+void Beacons(MeshBuilder& mesh, const Pose2& pose, double x, double width, double top,
+             SemanticClass cls, std::uint64_t frame) {
+  const bool phase = (frame / 5) % 2 == 0;
+  mesh.SetMaterial(phase ? Rgb{255, 20, 20} : Rgb{30, 60, 255}, cls, Shading::kEmissive);
+  mesh.LocalBox(pose, x, 0.25 * width, 0.25, 0.4, top, top + 0.16);
+  mesh.SetMaterial(phase ? Rgb{30, 60, 255} : Rgb{255, 20, 20}, cls, Shading::kEmissive);
+  mesh.LocalBox(pose, x, -0.25 * width, 0.25, 0.4, top, top + 0.16);
+}
+
+void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint64_t frame,
+         bool beacons) {
+  // An open door is part of the footprint: the body is the rest, shifted away from it.
+  const double door = actor.door != DoorSide::kNone ? std::max(actor.door_extent, 0.0) : 0.0;
+  const double side = actor.door == DoorSide::kLeft ? 1.0 : -1.0;
+  const double w = std::max(actor.width - door, 0.8);
+  const Pose2 pose{actor.pose.ToWorld({0.0, -side * 0.5 * door}), actor.pose.heading};
   const double l = actor.length;
-  const double w = actor.width;
-  const Rgb paint = VehicleColour(actor.id);
+  // Heights scale with the actor's (1.5 m is a saloon's roof).
+  const double k = std::clamp(actor.height / 1.5, 0.7, 2.2);
+  const Rgb paint =
+      actor.subtype == ActorSubtype::kEmergency ? Rgb{235, 235, 235} : VehicleColour(actor.id);
   mesh.SetMaterial(kTyre, cls);
   for (const double fx : {0.5 * l - 0.85, -(0.5 * l - 0.85)}) {
     for (const double fy : {0.5 * w - 0.14, -(0.5 * w - 0.14)}) {
@@ -588,18 +611,23 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls) {
     }
   }
   mesh.SetMaterial(paint, cls);
-  mesh.LocalBox(pose, 0.0, 0.0, l, w - 0.04, 0.28, 0.98);
+  mesh.LocalBox(pose, 0.0, 0.0, l, w - 0.04, 0.28, 0.98 * k);
   mesh.SetMaterial(kGlass, cls);
-  mesh.LocalBox(pose, -0.06 * l, 0.0, 0.5 * l, w - 0.18, 0.98, 1.40);
+  const double cabin = actor.subtype == ActorSubtype::kVan ? 0.75 : 0.5;
+  mesh.LocalBox(pose, -0.06 * l, 0.0, cabin * l, w - 0.18, 0.98 * k, 1.40 * k);
   mesh.SetMaterial(paint, cls);
-  mesh.LocalBox(pose, -0.07 * l, 0.0, 0.44 * l, w - 0.22, 1.40, 1.48);
-  // Head lamps glow at night; tail lamps are bright when braking.
+  mesh.LocalBox(pose, -0.07 * l, 0.0, (cabin - 0.06) * l, w - 0.22, 1.40 * k, 1.48 * k);
+  if (door > 0.0) {
+    // The front door, swung open about its front edge.
+    mesh.LocalBox(pose, 0.12 * l - 0.35, side * (0.5 * w + 0.5 * door), 0.08, door, 0.35, 1.3 * k);
+  }
+  if (beacons) Beacons(mesh, pose, -0.07 * l, w, 1.48 * k, cls, frame);
+  // Head lamps glow at night; tail lamps are bright while the car stands (held on its brakes).
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.38, -(0.5 * w - 0.38)}) {
     mesh.LocalBox(pose, 0.5 * l, fy, 0.04, 0.34, 0.68, 0.84);
   }
-  const bool braking =
-      actor.velocity.x * actor.velocity.x + actor.velocity.y * actor.velocity.y < 0.25;
+  const bool braking = Norm(actor.velocity) < 0.5;
   if (braking) {
     mesh.SetMaterial({255, 25, 20}, cls, Shading::kEmissive);
   } else {
@@ -610,7 +638,8 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls) {
   }
 }
 
-void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus) {
+void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint64_t frame,
+                  bool beacons) {
   const Pose2& pose = actor.pose;
   const double l = actor.length;
   const double w = actor.width;
@@ -635,6 +664,7 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus) {
     mesh.SetMaterial({210, 210, 205}, cls);
     mesh.LocalBox(pose, -1.2, 0.0, l - 2.5, w, 0.9, 3.6);
   }
+  if (beacons) Beacons(mesh, pose, 0.5 * l - 1.15, w, bus ? 3.1 : 2.8, cls, frame);
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.35, -(0.5 * w - 0.35)}) {
     mesh.LocalBox(pose, 0.5 * l, fy, 0.06, 0.3, 0.7, 0.9);
@@ -664,14 +694,56 @@ void Person(MeshBuilder& mesh, const Pose2& pose, ActorId id, SemanticClass cls,
   mesh.LocalBox(pose, 0.0, 0.0, 0.2, 0.18, hip + 0.64, hip + 0.9);
 }
 
-void Bicycle(MeshBuilder& mesh, const ActorView& actor) {
+void Bicycle(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls) {
   const Pose2& pose = actor.pose;
-  mesh.SetMaterial(kTyre, SemanticClass::kBicycle);
-  for (const double fx : {0.52, -0.52}) mesh.LocalBox(pose, fx, 0.0, 0.66, 0.05, 0.0, 0.66);
-  mesh.SetMaterial(VehicleColour(actor.id), SemanticClass::kBicycle);
+  const double tyre = cls == SemanticClass::kMotorcycle ? 0.14 : 0.05;
+  mesh.SetMaterial(kTyre, cls);
+  for (const double fx : {0.52, -0.52}) mesh.LocalBox(pose, fx, 0.0, 0.66, tyre, 0.0, 0.66);
+  mesh.SetMaterial(VehicleColour(actor.id), cls);
+  if (cls == SemanticClass::kMotorcycle) mesh.LocalBox(pose, 0.0, 0.0, 0.9, 0.3, 0.35, 0.8);
   mesh.LocalBox(pose, 0.0, 0.0, 1.0, 0.06, 0.45, 0.75);
   mesh.LocalBox(pose, 0.45, 0.0, 0.06, 0.5, 0.95, 1.0);
   Person(mesh, {pose.ToWorld({-0.12, 0.0}), pose.heading}, actor.id, SemanticClass::kRider, 0.9);
+}
+
+// Vehicles by subtype; plain kCar (the default) by size, for sources that give no subtype.
+void Vehicle(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
+  const bool beacons = actor.subtype == ActorSubtype::kEmergency && actor.lights_on;
+  switch (actor.subtype) {
+    case ActorSubtype::kBus:
+      LargeVehicle(mesh, actor, true, frame, beacons);
+      return;
+    case ActorSubtype::kTruck:
+      LargeVehicle(mesh, actor, false, frame, beacons);
+      return;
+    case ActorSubtype::kBicycle:
+      Bicycle(mesh, actor, SemanticClass::kBicycle);
+      return;
+    case ActorSubtype::kMotorbike:
+      Bicycle(mesh, actor, SemanticClass::kMotorcycle);
+      return;
+    case ActorSubtype::kEmergency:
+      if (actor.length >= 7.0) {
+        LargeVehicle(mesh, actor, false, frame, beacons);
+      } else {
+        Car(mesh, actor, SemanticClass::kCar, frame, beacons);
+      }
+      return;
+    case ActorSubtype::kVan:
+      Car(mesh, actor, SemanticClass::kCar, frame, false);
+      return;
+    default:
+      break;
+  }
+  if (actor.length >= 10.0) {
+    LargeVehicle(mesh, actor, true, frame, false);
+  } else if (actor.length >= 7.0) {
+    LargeVehicle(mesh, actor, false, frame, false);
+  } else if (actor.length < 2.5) {
+    Bicycle(mesh, actor, SemanticClass::kBicycle);
+  } else {
+    Car(mesh, actor, SemanticClass::kCar, frame, false);
+  }
 }
 
 void Cone(MeshBuilder& mesh, const Pose2& pose, double height) {
@@ -718,6 +790,42 @@ void Sign(MeshBuilder& mesh, const Pose2& pose, bool stop) {
                   P(face - side * r, 2.2 - 0.5 * r));
   }
   (void)n;
+}
+
+void StaticActor(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
+  switch (actor.subtype) {
+    case ActorSubtype::kCone:
+      Cone(mesh, actor.pose, std::clamp(actor.height, 0.3, 1.2));
+      return;
+    case ActorSubtype::kBarrier:
+      Barrier(mesh, actor.pose, actor.length, actor.width, std::clamp(actor.height, 0.5, 2.0));
+      return;
+    case ActorSubtype::kWarningSign:
+      Sign(mesh, actor.pose, false);
+      return;
+    case ActorSubtype::kParkedCar: {
+      ActorView parked = actor;
+      parked.velocity = {};
+      Car(mesh, parked, SemanticClass::kCar, frame, false);
+      return;
+    }
+    case ActorSubtype::kAccident:
+      // Debris: two tilted-looking boxes of wreck and a dark patch.
+      mesh.SetMaterial({70, 70, 75}, SemanticClass::kStatic);
+      mesh.Box({actor.pose.position, actor.pose.heading + 0.4}, 0.6 * actor.length,
+               0.6 * actor.width, 0.0, 0.5);
+      mesh.SetMaterial({120, 40, 30}, SemanticClass::kStatic);
+      mesh.Box({actor.pose.ToWorld({0.3 * actor.length, 0.2}), actor.pose.heading - 0.3}, 0.8, 0.6,
+               0.0, 0.35);
+      return;
+    default:
+      break;
+  }
+  if (actor.length * actor.width < 0.6) {
+    Cone(mesh, actor.pose, 0.7);
+  } else {
+    Barrier(mesh, actor.pose, actor.length, actor.width, std::clamp(actor.height, 0.5, 2.0));
+  }
 }
 
 void TrafficLight(MeshBuilder& mesh, const StopLine& line, SignalState state) {
@@ -905,25 +1013,13 @@ void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out) {
     const std::size_t first = mesh.vertices().size();
     switch (actor.kind) {
       case ActorKind::kVehicle:
-        if (actor.length >= 10.0) {
-          LargeVehicle(mesh, actor, true);
-        } else if (actor.length >= 7.0) {
-          LargeVehicle(mesh, actor, false);
-        } else if (actor.length < 2.5) {
-          Bicycle(mesh, actor);
-        } else {
-          Car(mesh, actor, SemanticClass::kCar);
-        }
+        Vehicle(mesh, actor, snapshot.frame);
         break;
       case ActorKind::kPedestrian:
         Person(mesh, actor.pose, actor.id, SemanticClass::kPedestrian, 0.0);
         break;
       case ActorKind::kStatic:
-        if (actor.length * actor.width < 0.6) {
-          Cone(mesh, actor.pose, 0.7);
-        } else {
-          Barrier(mesh, actor.pose, actor.length, actor.width, 1.0);
-        }
+        StaticActor(mesh, actor, snapshot.frame);
         break;
     }
     CloseRange(out, mesh, first);

@@ -305,7 +305,11 @@ TEST(Camera, RedLightAheadShowsRedWhereItsLampProjects) {
   EXPECT_LT(red_lamp[2], 80);
   const auto green_lamp_off = lamp_colour(SignalState::kGreen, red);
   EXPECT_LT(green_lamp_off[1], 100);
-  EXPECT_EQ(red[0].semantic[Index(red[0], 0, 0)], static_cast<std::uint8_t>(SemanticClass::kSky));
+  const auto lamp =
+      Project(red[0], ToEgo(snapshot.ego, TrafficLightLampPosition(line, SignalState::kRed)));
+  EXPECT_EQ(
+      red[0].semantic[Index(red[0], static_cast<int>(lamp->column), static_cast<int>(lamp->row))],
+      static_cast<std::uint8_t>(SemanticClass::kTrafficLight));
 
   snapshot.signals.assign(snapshot.stop_lines.size(), SignalState::kGreen);
   const std::vector<CameraImage> green = Renderer().Render(snapshot, rig);
