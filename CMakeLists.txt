@@ -29,6 +29,7 @@ add_subdirectory(agents)
 add_subdirectory(metrics)
 add_subdirectory(runner)
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(LOOPBENCH_BUILD_TESTS)
   enable_testing()

@@ -18,4 +18,10 @@ VehicleControl LaneFollowPlanner::Step(const Observation& observation) {
   return control;
 }
 
+Trajectory ConstantVelocityPlanner::PlanTrajectory(const Observation& /*observation*/) {
+  Trajectory trajectory;
+  for (int i = 1; i <= 6; ++i) trajectory.waypoints.push_back({0.0, speed_ * 0.5 * i});
+  return trajectory;
+}
+
 }  // namespace loopbench::agents

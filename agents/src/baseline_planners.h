@@ -3,6 +3,7 @@
 #pragma once
 
 #include "loopbench/agents/planner.h"
+#include "loopbench/agents/trajectory.h"
 
 #include "route_following.h"
 
@@ -30,6 +31,21 @@ class StopPlanner final : public Planner {
     return control;
   }
   bool privileged() const override { return false; }
+};
+
+/// Plans a constant-speed trajectory straight along its heading and hands it to Bench2Drive's
+/// PID controller, which aims at the route's target point when that needs less steering or
+/// the target is near and off the trajectory's end. Reads no privileged information: a
+/// reference for what the target-point rule of the PID alone achieves.
+class ConstantVelocityPlanner final : public TrajectoryPlanner {
+ public:
+  explicit ConstantVelocityPlanner(double speed = 5.0) : speed_(speed) {}
+  bool privileged() const override { return false; }
+
+ private:
+  void DoReset(std::uint64_t /*seed*/) override {}
+  Trajectory PlanTrajectory(const Observation& observation) override;
+  double speed_;  ///< m/s.
 };
 
 }  // namespace loopbench::agents

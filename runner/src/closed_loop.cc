@@ -75,6 +75,7 @@ struct ClosedLoop::Impl {
     observation.tick = world->tick();
     observation.time = TickToSeconds(world->tick());
     observation.ego = world->ego();
+    agents::FillEgoSensors(observation);
     const RoutePoint& target = navigator.Update(observation.ego.pose.position);
     observation.target_point = target.pose.position;
     observation.command = target.option;
@@ -132,6 +133,11 @@ struct ClosedLoop::Impl {
 ClosedLoop::ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
                        const metrics::CriteriaParams& criteria)
     : impl_(std::make_unique<Impl>(episode, planner, criteria)) {
+  try {
+    agents::ValidateSensorRequest(planner.sensors());
+  } catch (const std::exception& error) {
+    throw AgentSensorError(std::string("planner sensors: ") + error.what());
+  }
   try {
     planner.Reset(MixSeed(episode.spec.seed, "agent"));
   } catch (const std::exception& error) {

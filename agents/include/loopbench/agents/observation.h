@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "loopbench/agents/sensors.h"
+#include "loopbench/common/camera.h"
 #include "loopbench/common/route.h"
 #include "loopbench/common/time.h"
 #include "loopbench/common/world_view.h"
@@ -23,6 +25,15 @@ struct Observation {
   /// The global plan downsampled as Bench2Drive does (50 m, plus every road-option change).
   const std::vector<RoutePoint>* global_plan{nullptr};
 
+  // Sensors (Bench2Drive's rig). IMU, GNSS and speedometer are always given (FillEgoSensors);
+  // cameras only as the planner's sensors() asked, in the order it asked.
+  ImuReading imu;
+  GnssReading gnss;
+  double speed{0.0};  ///< m/s, CARLA's speedometer: velocity along the heading.
+  /// One per requested camera, same order as SensorRequest::cameras; empty when none were
+  /// asked for or the harness renders no cameras.
+  std::vector<const CameraImage*> cameras;
+
   // Privileged information: filled only for planners that declare privileged() (the results
   // record that they did, as leaderboards mark privileged methods).
   const DenseRoute* dense_route{nullptr};
@@ -30,5 +41,16 @@ struct Observation {
   const std::vector<StopLine>* stop_lines{nullptr};
   const std::vector<SignalState>* signals{nullptr};  ///< One per stop line.
 };
+
+/// Fills imu, gnss and speed from observation.ego.
+void FillEgoSensors(Observation& observation, const GeoReference& reference = {});
+
+/// The target point in Bench2DriveZoo's ego frame: x right, y forward, metres.
+Vec2 TargetPointInEgoFrame(const Observation& observation);
+
+/// The navigation command as the Bench2DriveZoo baselines feed it to their networks:
+/// `cmd = value; if cmd < 0: cmd = 4; cmd -= 1`, i.e. 0 LEFT, 1 RIGHT, 2 STRAIGHT,
+/// 3 LANEFOLLOW, 4 CHANGELANELEFT, 5 CHANGELANERIGHT (the index of its one-hot of size 6).
+int CommandIndex(RoadOption command);
 
 }  // namespace loopbench::agents

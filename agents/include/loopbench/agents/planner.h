@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "loopbench/agents/observation.h"
+#include "loopbench/common/camera.h"
 #include "loopbench/common/control.h"
 
 namespace loopbench::agents {
@@ -23,13 +24,24 @@ class Planner {
   virtual VehicleControl Step(const Observation& observation) = 0;
   /// True when the planner reads privileged information (object list, lights, dense route).
   virtual bool privileged() const = 0;
+  /// The cameras the planner wants in Observation::cameras (default: none). Asked once per
+  /// route, before Reset; IMU, GNSS and speedometer are always given.
+  virtual SensorRequest sensors() const { return {}; }
 };
 
 /// Names of the built-in planners, sorted.
 std::vector<std::string> BuiltInPlannerNames();
 
-/// A built-in planner by name.
-/// @throws InputError listing the known names when `name` is unknown.
+/// The planner an `--agent` value names:
+/// - a built-in name (`expert`, `lane-follow`, ...; BuiltInPlannerNames());
+/// - a shared-library plugin: a path ending in `.so`, optionally `path.so:CONFIG` where CONFIG
+///   is handed to the plugin's create() (see loopbench/agents/plugin_abi.h);
+/// - an external process: `cmd:COMMAND`, run by /bin/sh, speaking docs/planner_protocol.md.
+/// Plugins are loaded and processes started (and their handshake done) here, so a bad agent
+/// stops a run before any route is simulated.
+/// @throws InputError saying which part is wrong and what to do: unknown name, missing plugin
+/// file, missing entry symbol, wrong ABI version, a command that does not start or does not
+/// answer the handshake.
 std::unique_ptr<Planner> MakePlanner(std::string_view name);
 
 }  // namespace loopbench::agents

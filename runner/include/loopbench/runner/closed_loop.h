@@ -17,6 +17,10 @@ namespace loopbench::runner {
 class AgentSetupError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+/// The planner's sensor request is invalid: "Failed - Agent's sensors were invalid".
+class AgentSensorError : public AgentSetupError {
+  using AgentSetupError::AgentSetupError;
+};
 /// The planner threw from Step or returned an invalid control: "Failed - Agent crashed".
 class AgentError : public std::runtime_error {
   using std::runtime_error::runtime_error;
