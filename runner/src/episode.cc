@@ -39,6 +39,9 @@ EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& plann
     loop.emplace(episode, planner, criteria);
     while (loop->Tick() == metrics::EndReason::kNone) {
     }
+  } catch (const AgentSensorError& error) {
+    status_override = "Failed - Agent's sensors were invalid";
+    outcome.failure_reason = error.what();
   } catch (const AgentSetupError& error) {
     status_override = "Failed - Agent couldn't be set up";
     outcome.failure_reason = error.what();
