@@ -11,5 +11,11 @@ loopbench_add_module(metrics
     src/route_record.cc
     src/results_io.cc
     src/tables.cc
+    src/lane_criteria.cc
+    src/scenario_criteria.cc
+    src/comfort.cc
+    src/abilities.cc
+    src/trace_io.cc
+    src/run_results.cc
   PUBLIC_DEPS loopbench::common
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

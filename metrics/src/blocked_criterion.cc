@@ -13,6 +13,13 @@ bool BlockedCriterion::Update(const TickRecord& tick) {
   if (failed_) return false;
   // A tick stands for kTickSeconds of driving: before the first tick the ego was "valid".
   if (!last_valid_tick_) last_valid_tick_ = tick.tick - 1;
+  // A scenario's ScenarioTimeout switches the test off and on again; each switch restarts the
+  // clock, as the blackboard message does.
+  if (tick.blocked_test_active != active_) {
+    active_ = tick.blocked_test_active;
+    last_valid_tick_ = tick.tick;
+  }
+  if (!active_) return false;
   if (tick.ego.speed() >= min_speed_) {
     last_valid_tick_ = tick.tick;
     return false;

@@ -96,6 +96,7 @@ class BlockedCriterion {
  private:
   double min_speed_;
   double max_time_;
+  bool active_{true};                    ///< AC_SwitchActorBlockedTest as last seen.
   std::optional<Tick> last_valid_tick_;  ///< The last tick the ego moved (or the start).
   bool failed_{false};
   std::vector<CriterionEvent> events_;
@@ -151,6 +152,98 @@ class MinSpeedCriterion {
   double ego_speed_sum_{0.0};
   double background_speed_sum_{0.0};
   int speed_points_{0};
+  std::vector<CriterionEvent> events_;
+};
+
+/// OutsideRouteLanesTest: the share of the route driven off the driving/parking lanes or in a
+/// wrong-direction lane (ignored in junctions and while a scenario switches it off), counted
+/// between passed route points (window 3). One event at the end, penalty x (1 - pct/100).
+class OutsideRouteLanesCriterion {
+ public:
+  OutsideRouteLanesCriterion(const DenseRoute& route, const CriteriaParams& params);
+  void Update(const TickRecord& tick);
+  /// The event the criterion adds when it terminates now, if the ego was ever outside.
+  std::optional<CriterionEvent> TerminationEvent() const;
+  double wrong_distance() const { return wrong_distance_; }
+  double total_distance() const { return total_distance_; }
+
+ private:
+  static constexpr std::size_t kWindow = 3;
+  static constexpr double kMaxVehicleAngle = 120.0;   // degrees
+  static constexpr double kMaxWaypointAngle = 150.0;  // degrees
+  void UpdateOutsideDrivingLanes(const LaneFacts& lane);
+  void UpdateWrongLane(const LaneFacts& lane, double ego_heading);
+
+  std::vector<Vec2> positions_;
+  std::vector<Vec2> forwards_;
+  double allowed_out_distance_;
+  std::size_t current_index_{0};
+  bool outside_lane_active_{false};
+  bool wrong_lane_active_{false};
+  bool wrong_direction_active_{true};
+  bool has_last_{false};
+  int last_lane_{-1};
+  double last_heading_{0.0};
+  bool last_in_junction_{false};
+  double total_distance_{0.0};
+  double wrong_distance_{0.0};
+};
+
+/// RunningStopTest: the ego must drop below 0.1 m/s while a stop sign affects it (its lane point,
+/// within 4 m of the trigger centre, or one of the 8 look-ahead points, inside the trigger box
+/// x 1.2); leaving the area without having stopped is one infraction (0.8).
+class StopSignCriterion {
+ public:
+  StopSignCriterion(const std::vector<StopSign>& stop_signs, const CriteriaParams& params);
+  void Update(const TickRecord& tick);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+
+ private:
+  static constexpr double kProximity = 4.0;       // m
+  static constexpr double kSpeedThreshold = 0.1;  // m/s
+  bool Affected(const LaneFacts& lane, const StopSign& sign) const;
+
+  std::vector<StopSign> stop_signs_;
+  double coefficient_;
+  std::optional<std::size_t> target_;
+  bool stop_completed_{false};
+  std::optional<std::size_t> last_failed_;
+  std::vector<CriterionEvent> events_;
+};
+
+/// YieldToEmergencyVehicleTest and ScenarioTimeoutTest, from the events the scenario engine
+/// reports per tick.
+class ScenarioCriteria {
+ public:
+  explicit ScenarioCriteria(const CriteriaParams& params);
+  void Update(const TickRecord& tick);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+
+ private:
+  double yield_coefficient_;
+  double timeout_coefficient_;
+  std::vector<CriterionEvent> events_;
+};
+
+/// RouteTimeoutBehavior (Leaderboard 2.0) or the fixed route timeout of Leaderboard 1.0.
+class RouteTimeoutCriterion {
+ public:
+  RouteTimeoutCriterion(const DenseRoute& route, const CriteriaParams& params);
+  /// Returns true on the tick the route times out.
+  bool Update(const TickRecord& tick);
+  const std::vector<CriterionEvent>& events() const { return events_; }
+  double timeout() const { return timeout_; }
+
+ private:
+  RouteTimeoutRule rule_;
+  double speed_fraction_;
+  PassedWaypointTracker tracker_;
+  std::vector<double> accum_meters_;
+  std::vector<double> speed_limits_;
+  std::size_t last_index_{0};
+  double timeout_;
+  std::optional<Tick> first_tick_;
+  bool failed_{false};
   std::vector<CriterionEvent> events_;
 };
 

@@ -1,0 +1,51 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "loopbench/common/trace.h"
+#include "loopbench/metrics/criteria.h"
+#include "loopbench/metrics/route_record.h"
+
+namespace loopbench::metrics {
+
+/// What a trace file holds besides the trace: enough to recompute the route's record.
+struct TraceFileInfo {
+  std::string profile{"bench2drive"};  ///< CriteriaParams profile the route was scored with.
+  std::string status_override;  ///< A harness status (e.g. "Failed - Agent crashed"), or empty.
+  std::uint64_t seed{0};        ///< The episode seed.
+};
+
+/// Version of the binary trace format WriteTrace writes; ReadTrace reads this one only.
+inline constexpr std::uint32_t kTraceFormatVersion = 1;
+
+/// Writes `trace` as loopbench's binary trace file: the 8 bytes "LBTRACE\n", the format version
+/// (uint32), then every field little-endian, doubles bit-exact, so a re-score reproduces the
+/// record exactly. Atomic (temporary file, then rename).
+void WriteTrace(const std::filesystem::path& file, const Trace& trace, const TraceFileInfo& info);
+
+/// Reads a file WriteTrace wrote. @throws InputError naming the file, the byte offset (and
+/// tick) and the reason for a wrong magic, another version, truncation or bad values.
+Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info = nullptr);
+
+/// The status a record's trace cannot reproduce (a crash or set-up failure), else "".
+std::string HarnessStatus(const RouteRecord& record);
+
+/// Re-scores a trace file: the record the criteria give, with the stored harness status.
+RouteRecord RescoreTrace(const Trace& trace, const TraceFileInfo& info);
+
+/// Writes a route's loopbench files into `routes_dir`: <id>.trace (WriteTrace) and
+/// <id>.loopbench.json (every infraction with its tick and position, comfort per window in both
+/// modes, the first junction, the seed and the criteria profile). The runner calls it once per
+/// route, after the record.
+void WriteRouteFiles(const std::filesystem::path& routes_dir, const Trace& trace,
+                     const RouteRecord& record, std::uint64_t seed,
+                     const CriteriaParams& params = {});
+
+/// 1-based index of the first dense-route point in a junction (0 when none).
+int FirstJunctionIndex(const DenseRoute& route);
+
+}  // namespace loopbench::metrics
