@@ -308,10 +308,22 @@ struct ScenarioEpisode::Impl {
     if (!resolving.insert("point:" + name).second) {
       throw ResolveError(spec->second.mark, "point '" + name + "' is defined through itself");
     }
-    const Pose2 pose = Resolve(spec->second, nullptr);
-    resolving.erase("point:" + name);
+    const Pose2 pose = ResolveGuarded("point:" + name, spec->second);
     point_poses[name] = pose;
     return pose;
+  }
+
+  /// Resolve with `key` marked as in progress (cycle detection), unmarked even on errors.
+  Pose2 ResolveGuarded(const std::string& key, const Placement& placement) {
+    resolving.insert(key);
+    try {
+      const Pose2 pose = Resolve(placement, nullptr);
+      resolving.erase(key);
+      return pose;
+    } catch (...) {
+      resolving.erase(key);
+      throw;
+    }
   }
 
   Pose2 ResolveActor(int index) {
@@ -322,10 +334,10 @@ struct ScenarioEpisode::Impl {
       throw ResolveError(actor.decl->spawn.mark,
                          "actor '" + actor.decl->name + "' is placed relative to itself");
     }
-    actor.spawn.pose = Resolve(actor.decl->spawn, nullptr);
+    resolving.erase(key);
+    actor.spawn.pose = ResolveGuarded(key, actor.decl->spawn);
     actor.state.pose = actor.spawn.pose;
     actor.resolved = true;
-    resolving.erase(key);
     return actor.spawn.pose;
   }
 
@@ -361,7 +373,7 @@ struct ScenarioEpisode::Impl {
       }
       return at(index);
     }
-    if (lane == "opposite") {
+    if (lane == "opposite" || lane == "opposite_rightmost") {
       int best = -1;
       double best_offset = kInf;
       for (const auto& candidate : network.LanesWithin(base, 12.0, routes::LaneType::kDriving)) {
@@ -373,6 +385,15 @@ struct ScenarioEpisode::Impl {
         }
       }
       if (best < 0) throw ResolveError(mark, "no opposite-direction lane at " + where);
+      if (lane == "opposite_rightmost") {
+        // The opposite lanes' own rightmost driving lane (the one that turns right).
+        for (int next = AdjacentLane(network, best, -1);
+             next >= 0 &&
+             network.lanes()[static_cast<size_t>(next)].type == routes::LaneType::kDriving;
+             next = AdjacentLane(network, best, -1)) {
+          best = next;
+        }
+      }
       return at(best);
     }
     const routes::LaneType type = lane == "sidewalk"  ? routes::LaneType::kSidewalk
@@ -562,18 +583,6 @@ struct ScenarioEpisode::Impl {
         });
         return ok;
       }
-      case Kind::kEgoPassed: {
-        bool ok = true;
-        Guard([&] {
-          const Pose2 point = Resolve(condition.point, &trigger_pose);
-          const Pose2 route_end = route.At(route.length());
-          if (Dot(point.Forward(), route_end.position - point.position) <= 0.0) {
-            ok = false;
-            Report(condition.mark, "trigger can never fire: the route ends before its point");
-          }
-        });
-        return ok;
-      }
       case Kind::kEgoLeftJunction: {
         bool ok = true;
         Guard([&] {
@@ -614,7 +623,8 @@ struct ScenarioEpisode::Impl {
     if (behaviour.kind == Behaviour::Kind::kCutIn) {
       for (const auto& name : behaviour.actors) {
         const int index = ActorIndex(name);
-        if (index < 0) continue;
+        // Only an actor that cuts in from its spawn can be checked before the run.
+        if (index < 0 || moved_before_cut_in.contains(name)) continue;
         Guard([&] {
           const std::string direction = evaluator.Word(behaviour.args.values.at("direction"), "");
           TargetLane(actors[static_cast<size_t>(index)].spawn.pose, direction, behaviour.mark);
@@ -623,7 +633,19 @@ struct ScenarioEpisode::Impl {
     }
   }
 
+  std::set<std::string> moved_before_cut_in;
+
+  void CollectMoved(const Behaviour& behaviour) {
+    using Kind = Behaviour::Kind;
+    if (behaviour.kind == Kind::kDrive || behaviour.kind == Kind::kSyncArrival ||
+        behaviour.kind == Kind::kKeepVelocity || behaviour.kind == Kind::kChaseEgo) {
+      moved_before_cut_in.insert(behaviour.actors.begin(), behaviour.actors.end());
+    }
+    for (const auto& child : behaviour.children) CollectMoved(child);
+  }
+
   void CheckAll() {
+    CollectMoved(scenario->behaviour);
     DryRun(scenario->behaviour);
     for (const auto& hook : scenario->background) DryRun(hook);
     if (scenario->end) Feasible(*scenario->end);
@@ -1276,7 +1298,9 @@ struct ScenarioEpisode::Impl {
       if (scenario->end) end = MakeCondition(*scenario->end);
     }
     if (triggered && !ended) {
-      const bool behaviour_done = TickNode(root);
+      bool behaviour_done = false;
+      // A lane or point that cannot be resolved now refuses the route (InputError).
+      Guard([&] { behaviour_done = TickNode(root); });
       TickFlows();
       MoveActors();
       const bool end_reached = end && Holds(*end);

@@ -152,7 +152,7 @@ const std::map<std::string, std::set<std::string>>& KindModels() {
         "advertisement", "container", "vending_machine", "barrier", "parked_car"}},
       // A marker is a scenario point with a footprint that the world never sees (CARLA's
       // dirt debris decal has no physics).
-      {"marker", {"debris"}},
+      {"marker", {"debris", "warning_accident", "warning_construction"}},
   };
   return kModels;
 }

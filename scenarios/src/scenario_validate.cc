@@ -63,7 +63,13 @@ std::vector<Diagnostic> ScenarioValidator::Check(const Scenario& scenario, std::
     diagnostics.push_back({mark("keypoints"), "route: " + error.place() + ": " + error.reason()});
     return diagnostics;
   }
-  return ScenarioEpisode::Check(std::make_shared<const Scenario>(scenario), *network, route, seed);
+  diagnostics =
+      ScenarioEpisode::Check(std::make_shared<const Scenario>(scenario), *network, route, seed);
+  for (Diagnostic& diagnostic : diagnostics) {
+    // A problem found in a type template names the route file that placed it.
+    if (diagnostic.where.file != scenario.file) diagnostic.message += " (in " + scenario.file + ")";
+  }
+  return diagnostics;
 }
 
 std::vector<Diagnostic> ValidateScenarioFile(const std::filesystem::path& file,

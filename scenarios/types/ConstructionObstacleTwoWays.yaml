@@ -13,7 +13,7 @@ parameters:
 points:
   construction: {from: trigger, s: $distance}
 actors:
-  - {name: side_prop, kind: static, model: warning_construction, spawn: {from: trigger, lane: sidewalk, side: $direction}}
+  - {name: side_prop, kind: marker, model: warning_construction, spawn: {from: trigger, lateral: $lane_width, side: $direction}}
   - {name: sign, kind: static, model: warning_sign, appear: trigger, spawn: {point: construction, s: -5}}
   - {name: debris, kind: static, model: debris, appear: trigger, spawn: {point: construction, s: 2}}
   - {name: cone1, kind: static, model: cone, appear: trigger, spawn: {point: construction, s: 2, lateral: -0.425 * 3.5, side: $direction}}

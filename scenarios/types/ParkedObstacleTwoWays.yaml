@@ -10,7 +10,7 @@ parameters:
   frequency_max: {default: 100, unit: m}  # <frequency to>; B2D to 106-151
   flow_half_length: {default: 105, unit: m}  # Bench2Drive 1.5 v + 30 m at v = 50 km/h
 actors:
-  - {name: side_prop, kind: static, model: warning_accident, spawn: {from: trigger, lane: sidewalk, side: $direction, heading: 90}}
+  - {name: side_prop, kind: marker, model: warning_accident, spawn: {from: trigger, lateral: $lane_width, side: $direction, heading: 90}}
   - {name: parked, kind: vehicle, lights: on, spawn: {from: trigger, s: $distance, stop_at_junction: true, lateral: 0.35 * $lane_width, side: $direction}}
 behaviour:
   parallel:

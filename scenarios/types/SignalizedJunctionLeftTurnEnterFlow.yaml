@@ -11,7 +11,7 @@ parameters:
   crossing: {default: 22, unit: m}  # straight across the junction, entry to the far side
 points:
   entry: {from: junction_entry}
-  source: {point: entry, s: $crossing + 4 * $flow_speed, lane: opposite}
+  source: {point: entry, s: $crossing + 4 * $flow_speed, lane: opposite_rightmost}
   sink: {from: junction_exit, s: 2.5 * $flow_speed}
 background:
   - change_opposite_behavior: {active: false}

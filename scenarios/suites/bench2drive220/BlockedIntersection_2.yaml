@@ -1,0 +1,7 @@
+# BlockedIntersection route 2 of 5: right turn at the signalised junction (200, 200) of town01_grid, approaching E.
+name: BlockedIntersection_2
+extends: BlockedIntersection
+town: town01_grid
+keypoints: [[155, 194.75], [194.75, 165]]
+weather: 13
+trigger: {from: route, s: 6}

@@ -1,0 +1,11 @@
+# HighwayCutIn route 4 of 5: a car from the on-ramp merges in front of the ego.
+name: HighwayCutIn_4
+extends: HighwayCutIn
+town: town07_highway
+keypoints: [[516, -5.62], [656, -5.62]]
+weather: 23
+trigger: {from: route, s: 4}
+parameters:
+  other_actor_location_x: 527.54
+  other_actor_location_y: -24.02
+  merge_s: 74

@@ -1,0 +1,15 @@
+# InterurbanAdvancedActorFlow route 2 of 5: from the farm road, cross the westbound flow and merge into the eastbound one.
+name: InterurbanAdvancedActorFlow_2
+extends: InterurbanAdvancedActorFlow
+town: town06_rural
+keypoints: [[898.62, 356], [1010, 298.5]]
+weather: 22
+trigger: {from: route, s: 7}
+parameters:
+  start_actor_flow_x: 1000
+  start_actor_flow_y: 301.5
+  end_actor_flow_x: 818.78
+  end_actor_flow_y: 160.88
+  flow_speed: 17
+  source_dist_interval_min: 42
+  source_dist_interval_max: 94
