@@ -9,6 +9,7 @@
 #include "loopbench/common/error.h"
 #include "loopbench/common/random.h"
 #include "loopbench/routes/towns.h"
+#include "loopbench/scenarios/scenario_file.h"
 #include "loopbench/scenarios/suite.h"
 
 namespace loopbench::scenarios {
@@ -111,9 +112,57 @@ ScriptedActorSpec ParseActor(const YamlReader& reader, const YAML::Node& node) {
   return actor;
 }
 
+/// A route given by a scenario file (`scenario: path`, relative to the suite file).
+EpisodeSpec ParseScenarioRoute(const YamlReader& reader, const YAML::Node& node, const Suite& suite,
+                               int background_vehicles) {
+  reader.RequireKeys(node, {"scenario", "background_vehicles"}, "a route");
+  EpisodeSpec episode;
+  episode.source = reader.Position(node);
+  const std::string path = reader.String(node["scenario"], "route scenario");
+  const std::filesystem::path file = suite.file.parent_path() / path;
+  std::vector<Diagnostic> diagnostics;
+  auto scenario = std::make_shared<Scenario>(ParseScenarioFile(file, &diagnostics));
+  episode.route_id =
+      scenario->name.empty() ? std::filesystem::path(path).stem().string() : scenario->name;
+  episode.town_name = scenario->town;
+  episode.keypoints = scenario->keypoints;
+  episode.weather = scenario->weather;
+  episode.background_vehicles =
+      scenario->background_vehicles >= 0 ? scenario->background_vehicles : background_vehicles;
+  if (node["background_vehicles"]) {
+    episode.background_vehicles =
+        static_cast<int>(reader.Number(node["background_vehicles"], "background_vehicles"));
+  }
+  if (diagnostics.empty()) {
+    if (scenario->town.empty() || scenario->keypoints.size() < 2) {
+      diagnostics.push_back(
+          {{file.string(), 0, 0}, "a route's scenario needs a town and keypoints"});
+    } else {
+      try {
+        const std::filesystem::path relative = file.parent_path() / scenario->town;
+        episode.town = routes::ResolveTown(
+            std::filesystem::is_regular_file(relative) ? relative.string() : scenario->town);
+      } catch (const InputError& error) {
+        diagnostics.push_back({scenario->key_marks["town"], error.reason()});
+      }
+    }
+  }
+  for (const Diagnostic& diagnostic : diagnostics) {
+    episode.refused += (episode.refused.empty() ? "" : "\n") + diagnostic.ToString();
+  }
+  episode.scenario = std::move(scenario);
+  episode.seed = MixSeed(suite.seed, episode.route_id);
+  return episode;
+}
+
 EpisodeSpec ParseRoute(const YamlReader& reader, const YAML::Node& node, const Suite& suite,
                        const std::filesystem::path& town, const std::string& town_name,
                        int background_vehicles) {
+  if (node.IsMap() && node["scenario"]) {
+    return ParseScenarioRoute(reader, node, suite, background_vehicles);
+  }
+  if (town_name.empty())
+    reader.Fail(node, "a route without a scenario file needs the suite's town");
   reader.RequireKeys(node, {"id", "keypoints", "actors", "background_vehicles"}, "a route");
   EpisodeSpec episode;
   episode.route_id = reader.String(reader.Required(node, "id", "a route"), "route id");
@@ -162,17 +211,18 @@ Suite LoadSuite(const std::filesystem::path& file) {
   suite.file = file;
   suite.name = reader.String(reader.Required(root, "name", "the suite"), "suite name");
   suite.seed = root["seed"] ? static_cast<std::uint64_t>(reader.Number(root["seed"], "seed")) : 0;
-  const YAML::Node town_node = reader.Required(root, "town", "the suite");
-  const std::string town_name = reader.String(town_node, "town");
+  // The suite's town is for plain routes; routes given by scenario files name their own.
+  const YAML::Node town_node = root["town"];
+  const std::string town_name = town_node ? reader.String(town_node, "town") : "";
   std::filesystem::path town;
-  try {
-    // A relative town path is relative to the suite file.
-    const std::filesystem::path candidate = file.parent_path() / town_name;
-    town = routes::ResolveTown(std::filesystem::is_regular_file(candidate) ? candidate.string()
-                                                                           : town_name);
-  } catch (const InputError& error) {
-    reader.Fail(town_node, "town '" + town_name + "': " + error.reason());
-  }
+  if (town_node) try {
+      // A relative town path is relative to the suite file.
+      const std::filesystem::path candidate = file.parent_path() / town_name;
+      town = routes::ResolveTown(std::filesystem::is_regular_file(candidate) ? candidate.string()
+                                                                             : town_name);
+    } catch (const InputError& error) {
+      reader.Fail(town_node, "town '" + town_name + "': " + error.reason());
+    }
   const int background_vehicles =
       root["background_vehicles"]
           ? static_cast<int>(reader.Number(root["background_vehicles"], "background_vehicles"))

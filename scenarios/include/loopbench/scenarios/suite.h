@@ -4,11 +4,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "loopbench/common/pose2.h"
 #include "loopbench/common/world_view.h"
+#include "loopbench/scenarios/scenario.h"
 
 namespace loopbench::scenarios {
 
@@ -34,6 +36,13 @@ struct EpisodeSpec {
   int background_vehicles{0};
   std::uint64_t seed{0};  ///< Derived from the suite seed and the route id.
   std::string source;     ///< "file:line" of the route, for messages.
+  /// The route's scenario (a `scenario:` file), null for a plain route. Run it with
+  /// ScenarioEpisode (scenario_episode.h).
+  std::shared_ptr<const Scenario> scenario;
+  int weather{-1};  ///< Bench2Drive weather id, -1 when the route names none.
+  /// Why the route cannot run (its scenario file has problems), empty when it can. The run
+  /// records such a route as not run with this reason and goes on with the others.
+  std::string refused;
 };
 
 /// A suite: the list of episodes a run evaluates. Immutable after loading.

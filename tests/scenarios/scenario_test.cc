@@ -1,0 +1,421 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// The scenario language: parsing and its errors, validation against a town, and the engine's
+// triggers and actors for Bench2Drive types, with a synthetic ego driving the route.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "loopbench/common/error.h"
+#include "loopbench/routes/route_planner.h"
+#include "loopbench/routes/towns.h"
+#include "loopbench/scenarios/scenario_episode.h"
+#include "loopbench/scenarios/scenario_file.h"
+#include "loopbench/scenarios/suite.h"
+
+namespace loopbench::scenarios {
+namespace {
+
+const std::filesystem::path kSuites =
+    std::filesystem::path(LOOPBENCH_SOURCE_DIR) / "scenarios/suites";
+
+/// A world that records what the scenario asks of it.
+class RecordingWorld : public ScenarioWorld {
+ public:
+  ActorId Spawn(const ActorSpawn& spawn) override {
+    spawns.push_back(spawn);
+    return ActorId{static_cast<std::uint32_t>(spawns.size())};
+  }
+  void Move(ActorId, const Pose2&, Vec2) override {}
+  void Remove(ActorId) override { ++removed; }
+  void OverrideSignal(const std::string& signal, int link, SignalState state) override {
+    overrides.push_back({signal + "#" + std::to_string(link), state});
+  }
+  void ReleaseSignals() override { ++releases; }
+  void Background(const BackgroundHook& hook) override { hooks.push_back(hook); }
+
+  std::vector<ActorSpawn> spawns;
+  std::vector<std::pair<std::string, SignalState>> overrides;
+  std::vector<BackgroundHook> hooks;
+  int removed{0};
+  int releases{0};
+};
+
+/// A scenario file on its town and route, run with an ego that follows the route at a set speed.
+class ScenarioRun {
+ public:
+  explicit ScenarioRun(const std::filesystem::path& file, std::uint64_t seed = 1) {
+    scenario_ = std::make_shared<const Scenario>(LoadScenario(file));
+    network_ = std::make_unique<routes::RoadNetwork>(
+        routes::RoadNetwork::Load(routes::ResolveTown(scenario_->town)));
+    route_ = routes::PlanRoute(*network_, scenario_->keypoints, file.string());
+    episode_ = std::make_unique<ScenarioEpisode>(scenario_, *network_, route_, seed);
+    ego_.pose = episode_->ego_start().value_or(route_.points.front().pose);
+  }
+
+  /// Moves the ego `speed` m/s along the route (or along `lateral` m to its left) for `seconds`.
+  void Drive(double speed, double seconds, double lateral = 0.0) {
+    if (!started_) {
+      episode_->Start(world);
+      started_ = true;
+    }
+    const int ticks = static_cast<int>(std::lround(seconds / kTickSeconds));
+    for (int i = 0; i < ticks && !episode_->ended(); ++i) {
+      s_ += speed * kTickSeconds;
+      const Pose2 centre = PoseAt(s_);
+      ego_.pose = {centre.ToWorld({0.0, lateral}), centre.heading};
+      ego_.velocity = centre.Forward() * speed;
+      last_ = episode_->Tick(tick_++, ego_, {});
+      for (const auto& event : last_.events) events.push_back(event);
+    }
+  }
+
+  Pose2 PoseAt(double s) const {
+    double covered = 0.0;
+    for (size_t i = 1; i < route_.points.size(); ++i) {
+      const Pose2& a = route_.points[i - 1].pose;
+      const double step = Distance(a.position, route_.points[i].pose.position);
+      if (covered + step >= s) {
+        const Vec2 d = route_.points[i].pose.position - a.position;
+        return {a.position + d * ((s - covered) / step), std::atan2(d.y, d.x)};
+      }
+      covered += step;
+    }
+    return route_.points.back().pose;
+  }
+
+  ScenarioEpisode& episode() { return *episode_; }
+  const routes::RoadNetwork& network() const { return *network_; }
+  const EgoState& ego() const { return ego_; }
+  double s() const { return s_; }
+
+  RecordingWorld world;
+  std::vector<CriterionEvent> events;
+
+ private:
+  std::shared_ptr<const Scenario> scenario_;
+  std::unique_ptr<routes::RoadNetwork> network_;
+  DenseRoute route_;
+  std::unique_ptr<ScenarioEpisode> episode_;
+  EgoState ego_;
+  ScenarioTickResult last_;
+  bool started_{false};
+  Tick tick_{0};
+  double s_{0.0};
+};
+
+class ScenarioFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("loopbench_scenario_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path Write(const std::string& text, const std::string& name = "s.yaml") {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  static bool Has(const std::vector<Diagnostic>& diagnostics, const std::string& place,
+                  const std::string& text) {
+    for (const auto& d : diagnostics) {
+      if (d.ToString().find(place) != std::string::npos &&
+          d.message.find(text) != std::string::npos) {
+        return true;
+      }
+    }
+    return false;
+  }
+  static std::string All(const std::vector<Diagnostic>& diagnostics) {
+    std::string text;
+    for (const auto& d : diagnostics) text += d.ToString() + "\n";
+    return text;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ScenarioFileTest, ReportsEveryParseErrorWithLineAndColumn) {
+  const auto file = Write(R"(name: bad
+town: town01_grid
+keypoints: [[205.25, 30], [205.25, 150]]
+colour: red
+actors:
+  - name: a
+    kind: spaceship
+    spawn: {from: trigger, s: 10}
+  - name: b
+    kind: vehicle
+    spawn: {actor: nobody}
+behaviour:
+  sequence:
+    - teleport: a
+    - keep_velocity: {actor: b, speed: $fast}
+)");
+  const auto diagnostics = ValidateScenarioFile(file);
+  const std::string all = All(diagnostics);
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:4:1", "unknown key 'colour'")) << all;
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:7:11", "unknown actor kind 'spaceship'")) << all;
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:11:20", "unknown actor 'nobody'")) << all;
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:14:7", "unknown behaviour 'teleport'")) << all;
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:15:", "unknown parameter '$fast'")) << all;
+  EXPECT_EQ(diagnostics.size(), 5u) << all;
+  EXPECT_THROW(LoadScenario(file), InputError);
+}
+
+TEST_F(ScenarioFileTest, RefusesWhatCannotHappenOnTheMap) {
+  const auto file = Write(R"(name: bad_on_map
+town: town01_grid
+keypoints: [[205.25, 30], [205.25, 150]]
+trigger: {from: route, s: 12}
+actors:
+  - {name: a, kind: vehicle, spawn: {from: trigger, s: 20}}
+  - {name: b, kind: vehicle, spawn: {from: trigger, s: 22}}
+  - {name: c, kind: vehicle, spawn: {from: trigger, s: 40, lane: parking}}
+behaviour:
+  sequence:
+    - wait: {ego_near: {point: {at: [300, 300]}, distance: 10}}
+    - wait: {ego_left_junction: 1}
+)");
+  const auto diagnostics = ValidateScenarioFile(file);
+  const std::string all = All(diagnostics);
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:7:", "overlaps actor 'a'")) << all;
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:8:", "no parking lane")) << all;
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:11:", "can never fire")) << all;
+  EXPECT_TRUE(Has(diagnostics, "s.yaml:12:", "no junction 1")) << all;
+  const auto town = Write("name: t\ntown: atlantis\nkeypoints: [[0, 0], [10, 0]]\n", "t.yaml");
+  EXPECT_TRUE(Has(ValidateScenarioFile(town), "t.yaml:2:", "unknown town 'atlantis'"));
+}
+
+TEST_F(ScenarioFileTest, RangesAreSampledFromTheSeedWithinBounds) {
+  const auto file = Write(R"(name: ranges
+town: town01_grid
+keypoints: [[205.25, 30], [205.25, 150]]
+parameters:
+  speed: {from: 8, to: 12}
+  double_speed: 2 * $speed
+  side: left
+)");
+  const Scenario scenario = LoadScenario(file);
+  auto shared = std::make_shared<const Scenario>(scenario);
+  const auto network = routes::RoadNetwork::Load(routes::ResolveTown("town01_grid"));
+  const DenseRoute route = routes::PlanRoute(network, scenario.keypoints, "test");
+  std::set<double> seen;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const ScenarioEpisode episode(shared, network, route, seed);
+    const double speed = episode.Parameter("speed");
+    EXPECT_GE(speed, 8.0);
+    EXPECT_LT(speed, 12.0);
+    EXPECT_DOUBLE_EQ(episode.Parameter("double_speed"), 2.0 * speed);
+    EXPECT_EQ(episode.ParameterText("side"), "left");
+    seen.insert(speed);
+    EXPECT_EQ(ScenarioEpisode(shared, network, route, seed).Parameter("speed"), speed);
+  }
+  EXPECT_GT(seen.size(), 15u);
+}
+
+TEST(ScenarioTypes, AllFortyFourTypesParse) {
+  const auto names = ScenarioTypeNames();
+  EXPECT_EQ(names.size(), 44u);
+  for (const auto& name : names) {
+    std::vector<Diagnostic> diagnostics;
+    const Scenario scenario = ParseScenarioFile(ScenarioTypeFile(name), &diagnostics);
+    EXPECT_TRUE(diagnostics.empty()) << name << ": " << diagnostics.front().ToString();
+    EXPECT_EQ(scenario.type, name);
+    EXPECT_FALSE(scenario.abilities.empty()) << name;
+  }
+}
+
+TEST(ScenarioTypes, EveryBench2Drive220RouteValidates) {
+  ScenarioValidator validator;
+  int files = 0;
+  std::map<std::string, int> per_type;
+  for (const auto& entry : std::filesystem::directory_iterator(kSuites / "bench2drive220")) {
+    ++files;
+    const auto diagnostics = validator.Validate(entry.path());
+    EXPECT_TRUE(diagnostics.empty()) << diagnostics.front().ToString();
+    ++per_type[LoadScenario(entry.path()).type];
+  }
+  EXPECT_EQ(files, 220);
+  EXPECT_EQ(per_type.size(), 44u);
+  for (const auto& [type, count] : per_type) EXPECT_EQ(count, 5) << type;
+}
+
+TEST(ScenarioTypes, SuitesListTheirRouteFiles) {
+  const Suite dev10 = LoadSuite(ResolveSuite("dev10"));
+  ASSERT_EQ(dev10.episodes.size(), 10u);
+  std::set<std::string> types;
+  for (const auto& episode : dev10.episodes) {
+    ASSERT_TRUE(episode.scenario) << episode.route_id;
+    EXPECT_TRUE(episode.refused.empty()) << episode.refused;
+    EXPECT_GE(episode.weather, 0);
+    types.insert(episode.scenario->type);
+  }
+  EXPECT_EQ(types, (std::set<std::string>{
+                       "ParkingExit", "ParkingCrossingPedestrian", "StaticCutIn",
+                       "HazardAtSideLane", "YieldToEmergencyVehicle", "ConstructionObstacleTwoWays",
+                       "NonSignalizedJunctionLeftTurn", "BlockedIntersection",
+                       "SequentialLaneChange", "SignalizedJunctionLeftTurnEnterFlow"}));
+  EXPECT_EQ(LoadSuite(ResolveSuite("bench2drive220")).episodes.size(), 220u);
+}
+
+TEST(ScenarioTypes, Bench2DriveXmlChildrenMapOntoParameters) {
+  std::vector<std::string> ignored;
+  const auto overrides = MapBench2DriveParameters(
+      "CrossingBicycleFlow",
+      {{"trigger_point", {{"x", "1"}, {"y", "2"}}},
+       {"start_actor_flow", {{"x", "964.2"}, {"y", "5002.3"}, {"z", "371.4"}}},
+       {"end_actor_flow", {{"x", "1012.2"}, {"y", "5002.2"}}},
+       {"flow_speed", {{"value", "8"}}},
+       {"source_dist_interval", {{"from", "15"}, {"to", "29"}}}},
+      {10.0, 20.0}, &ignored);
+  EXPECT_EQ(overrides.at("flow_speed"), "8");
+  EXPECT_EQ(overrides.at("source_dist_interval_min"), "15");
+  EXPECT_EQ(overrides.at("source_dist_interval_max"), "29");
+  EXPECT_NEAR(std::stod(overrides.at("start_actor_flow_x")), 974.2, 1e-6);
+  EXPECT_NEAR(std::stod(overrides.at("start_actor_flow_y")), -4982.3, 1e-6);
+  // Bench2Drive's CrossingBicycleFlow ignores end_actor_flow (catalogue 5.4).
+  EXPECT_EQ(ignored, std::vector<std::string>{"end_actor_flow"});
+  // Every mapped name is a parameter of the type's template.
+  const Scenario type = LoadScenario(ScenarioTypeFile("CrossingBicycleFlow"));
+  for (const auto& [name, text] : overrides) {
+    EXPECT_TRUE(std::any_of(type.parameters.begin(), type.parameters.end(),
+                            [&](const ParameterDecl& p) { return p.name == name; }))
+        << name;
+  }
+}
+
+TEST(ScenarioEngine, PedestrianCrossingWalkersStartAtTheDocumentedDistanceAndSpeed) {
+  ScenarioRun run(kSuites / "bench2drive220/PedestrianCrossing_1.yaml");
+  const Pose2 collision = *run.episode().Point("collision");
+  // Before T the walkers are hidden.
+  while (!run.episode().triggered()) {
+    run.Drive(8.0, 0.05);
+    if (!run.episode().triggered()) EXPECT_FALSE(run.episode().FindActor("walker1")->visible);
+  }
+  std::map<std::string, Vec2> start;
+  for (const char* name : {"walker1", "walker2", "walker3"}) {
+    const auto* walker = run.episode().FindActor(name);
+    ASSERT_TRUE(walker && walker->visible) << name;
+    start[name] = walker->pose.position;
+  }
+  // Drive until TTA < 3.5 s or within 12 m; the walkers must not have moved before.
+  while (Distance(run.ego().pose.position, collision.position) / 8.0 >= 3.5) {
+    run.Drive(8.0, 0.05);
+    for (const auto& [name, position] : start) {
+      EXPECT_EQ(run.episode().FindActor(name)->pose.position, position) << name;
+    }
+  }
+  // Fired on this tick (time to arrival < 3.5 s); each walker idles at most 1.5 s, then walks.
+  run.Drive(8.0, 0.05);
+  run.Drive(1.0, 2.5);
+  for (const auto& [name, position] : start) {
+    const auto* walker = run.episode().FindActor(name);
+    const double speed = Norm(walker->velocity);
+    EXPECT_GE(speed, 1.3 - 1e-6) << name;
+    EXPECT_LE(speed, 2.0 + 1e-6) << name;
+    // Crossing: perpendicular to the ego's lane, right to left.
+    const Vec2 across = collision.Left();
+    EXPECT_GT(Dot(walker->pose.position - position, across), 0.5) << name;
+  }
+}
+
+TEST(ScenarioEngine, YieldToEmergencyVehicleAppearsBehindAtEgoSpeedPlus25AndFailsWhenNotLetPass) {
+  ScenarioRun run(kSuites / "bench2drive220/YieldToEmergencyVehicle_2.yaml");
+  const double distance = run.episode().Parameter("distance");
+  EXPECT_GE(distance, 26.0);
+  EXPECT_LE(distance, 30.0);
+  run.Drive(10.0, 0.05);
+  while (!run.episode().triggered()) run.Drive(10.0, 0.05);
+  const auto* ev = run.episode().FindActor("emergency");
+  ASSERT_TRUE(ev && ev->visible);
+  EXPECT_NEAR(Distance(ev->pose.position, run.episode().trigger_pose().position), distance, 1.0);
+  // The ego stays in its lane: the ambulance, blocked, tailgates at the ego's speed without
+  // hitting it, and the yield criterion fails.
+  run.Drive(10.0, 2.0);
+  const auto* blocked = run.episode().FindActor("emergency");
+  EXPECT_NEAR(Norm(blocked->velocity), 10.0, 0.5);
+  EXPECT_GT(Distance(blocked->pose.position, run.ego().pose.position), 5.0);
+  run.Drive(10.0, 20.0);
+  ASSERT_TRUE(run.episode().ended());
+  ASSERT_EQ(run.events.size(), 1u);
+  EXPECT_EQ(run.events[0].criterion, "yield_to_emergency_vehicle");
+  EXPECT_TRUE(run.events[0].failed);
+  EXPECT_DOUBLE_EQ(run.events[0].penalty, 0.7);
+
+  // Moving one lane to the left lets it pass: no failure.
+  ScenarioRun yielding(kSuites / "bench2drive220/YieldToEmergencyVehicle_2.yaml");
+  while (!yielding.episode().triggered()) yielding.Drive(10.0, 0.05);
+  yielding.Drive(6.0, 1.0, 4.0);
+  // Unblocked it drives at the ego's speed + 25 m/s (+90 km/h).
+  EXPECT_NEAR(Norm(yielding.episode().FindActor("emergency")->velocity), 6.0 + 25.0, 0.5);
+  yielding.Drive(6.0, 20.0, 4.0);
+  ASSERT_EQ(yielding.events.size(), 1u);
+  EXPECT_FALSE(yielding.events[0].failed) << yielding.events[0].message;
+}
+
+TEST(ScenarioEngine, ParkingExitStartsTheEgoInAParkingSlotBetweenTwoParkedCars) {
+  ScenarioRun run(kSuites / "bench2drive220/ParkingExit_1.yaml");
+  const auto start = run.episode().ego_start();
+  ASSERT_TRUE(start);
+  const auto lane = run.network().NearestLane(*start, routes::LaneType::kParking);
+  ASSERT_TRUE(lane);
+  EXPECT_LT(lane->distance, 0.6);  // in the parking lane
+  const auto* front = run.episode().FindActor("parked_front");
+  const auto* behind = run.episode().FindActor("parked_behind");
+  ASSERT_TRUE(front && behind);
+  const Vec2 front_local = start->ToLocal(front->pose.position);
+  const Vec2 behind_local = start->ToLocal(behind->pose.position);
+  EXPECT_NEAR(front_local.x, 9.0, 0.1);
+  EXPECT_NEAR(behind_local.x, -9.0, 0.1);
+  EXPECT_NEAR(front_local.y, 0.0, 0.3);
+  EXPECT_NEAR(behind_local.y, 0.0, 0.3);
+  // Both are there from the start, and the ego fits between them.
+  run.Drive(0.0, 0.05);
+  EXPECT_TRUE(run.episode().FindActor("parked_front")->visible);
+  EXPECT_GT(front_local.x - 4.5 / 2 - 4.89 / 2, 1.0);
+}
+
+TEST(ScenarioEngine, SignalisedLeftTurnFreezesLightsAndRunsAFlowThatNeverYields) {
+  ScenarioRun run(kSuites / "bench2drive220/SignalizedJunctionLeftTurnEnterFlow_1.yaml");
+  run.Drive(0.0, 0.05);
+  run.Drive(8.0, 1.0);
+  ASSERT_TRUE(run.episode().triggered());
+  ASSERT_FALSE(run.world.overrides.empty());
+  bool ego_red = false;
+  for (const auto& [link, state] : run.world.overrides)
+    ego_red = ego_red || state == SignalState::kRed;
+  EXPECT_TRUE(ego_red);
+  const size_t before = run.world.spawns.size();
+  run.Drive(0.0, 30.0);  // the ego waits; the flow keeps coming
+  EXPECT_GT(run.world.spawns.size(), before + 3);
+  // The flow cars ride at flow_speed.
+  const double flow_speed = run.episode().Parameter("flow_speed");
+  bool checked = false;
+  for (const auto& actor : run.episode().actors()) {
+    if (actor.name.starts_with("flow1#") && actor.moving) {
+      EXPECT_NEAR(Norm(actor.velocity), flow_speed, 0.2) << actor.name;
+      checked = true;
+    }
+  }
+  EXPECT_TRUE(checked);
+}
+
+TEST(ScenarioEngine, ConstructionObstacleTwoWaysDisablesTheWrongLaneTestAndTimesOut) {
+  ScenarioRun run(kSuites / "bench2drive220/ConstructionObstacleTwoWays_2.yaml");
+  // Hidden cones appear at T; the ego stops short of the site and waits out the 240 s.
+  run.Drive(5.0, 3.0);
+  ASSERT_TRUE(run.episode().triggered());
+  EXPECT_TRUE(run.episode().FindActor("cone1")->visible);
+  run.Drive(0.0, 245.0);
+  ASSERT_TRUE(run.episode().ended());
+  ASSERT_EQ(run.events.size(), 1u);
+  EXPECT_EQ(run.events[0].criterion, "scenario_timeout");
+  EXPECT_TRUE(run.events[0].failed);
+}
+
+}  // namespace
+}  // namespace loopbench::scenarios
