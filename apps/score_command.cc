@@ -4,6 +4,7 @@
 // checks it against the stored one; writes the ability and efficiency/comfort files.
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "loopbench/common/error.h"
 #include "loopbench/metrics/abilities.h"
@@ -67,15 +68,16 @@ int Score(const Arguments& args) {
     throw InputError(folder.string(), "", "is not a loopbench results folder");
   }
   const metrics::RunResults run = metrics::LoadRun(folder, mode);
+  const std::map<std::string, fs::path> traces = metrics::FindTraces(folder / "routes");
   int mismatches = 0;
   for (const metrics::RouteRecord& record : run.records) {
-    const fs::path trace_file = folder / "routes" / (record.route_id + ".trace");
-    if (!fs::exists(trace_file)) {
-      throw InputError(trace_file.string(), "record " + record.route_id,
-                       "is missing: the route cannot be recomputed");
+    const auto trace_file = traces.find(record.route_id);
+    if (trace_file == traces.end()) {
+      throw InputError((folder / "routes").string(), "record " + record.route_id,
+                       "has no trace file (*.trace): the route cannot be recomputed");
     }
     metrics::TraceFileInfo info;
-    const Trace trace = metrics::ReadTrace(trace_file, &info);
+    const Trace trace = metrics::ReadTrace(trace_file->second, &info);
     const std::vector<std::string> differences =
         Differences(record, metrics::RescoreTrace(trace, info));
     if (differences.empty()) continue;

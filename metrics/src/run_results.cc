@@ -63,10 +63,11 @@ RunResults LoadRun(const fs::path& run, ComfortMode mode) {
       results.route_count = (*manifest)["routes"].get<int>();
     }
   }
+  const std::map<std::string, fs::path> traces = FindTraces(run / "routes");
   for (const RouteRecord& record : results.records) {
-    const fs::path trace_file = run / "routes" / (record.route_id + ".trace");
-    if (!fs::exists(trace_file)) continue;
-    const Trace trace = ReadTrace(trace_file);
+    const auto trace_file = traces.find(record.route_id);
+    if (trace_file == traces.end()) continue;
+    const Trace trace = ReadTrace(trace_file->second);
     results.junctions[record.route_id] = {FirstJunctionIndex(trace.header.route),
                                           static_cast<int>(trace.header.route.points.size())};
     results.comfort[record.route_id] = EvaluateComfort(trace.ticks, mode);

@@ -3,6 +3,7 @@
 // loopbench's binary per-tick trace and its per-route JSON file.
 #include "loopbench/metrics/trace_io.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -149,6 +150,7 @@ void WriteTrace(const std::filesystem::path& file, const Trace& trace, const Tra
   Writer w;
   w.bytes().append(kMagic, sizeof kMagic);
   w.U32(kTraceFormatVersion);
+  w.Str(info.record_id);
   w.Str(info.profile);
   w.Str(info.status_override);
   w.U64(info.seed);
@@ -221,12 +223,8 @@ void WriteTrace(const std::filesystem::path& file, const Trace& trace, const Tra
   WriteBytesAtomically(file, w.bytes());
 }
 
-Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "cannot open the trace file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  Reader r(file.string(), buffer.str());
+namespace {
+TraceFileInfo ReadPreamble(Reader& r) {
   r.Need(sizeof kMagic);
   for (const char c : kMagic) {
     if (static_cast<char>(r.U8()) != c) r.Fail("is not a loopbench trace (wrong magic)");
@@ -236,10 +234,56 @@ Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info) {
     r.Fail("trace format version " + std::to_string(version) + "; this loopbench reads version " +
            std::to_string(kTraceFormatVersion));
   }
-  TraceFileInfo read_info;
-  read_info.profile = r.Str();
-  read_info.status_override = r.Str();
-  read_info.seed = r.U64();
+  TraceFileInfo info;
+  info.record_id = r.Str();
+  info.profile = r.Str();
+  info.status_override = r.Str();
+  info.seed = r.U64();
+  return info;
+}
+
+std::string ReadBytes(const std::filesystem::path& file, std::size_t limit) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "cannot open the trace file");
+  std::string bytes(limit, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(limit));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+}  // namespace
+
+TraceFileInfo ReadTraceInfo(const std::filesystem::path& file) {
+  // The preamble is the magic, the version and three short strings and a seed.
+  Reader r(file.string(), ReadBytes(file, 64 * 1024));
+  return ReadPreamble(r);
+}
+
+std::map<std::string, std::filesystem::path> FindTraces(const std::filesystem::path& routes_dir) {
+  std::map<std::string, std::filesystem::path> traces;
+  if (!std::filesystem::is_directory(routes_dir)) return traces;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(routes_dir)) {
+    if (entry.path().extension() == ".trace") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const std::filesystem::path& file : files) {
+    const TraceFileInfo info = ReadTraceInfo(file);
+    const auto [existing, inserted] = traces.emplace(info.record_id, file);
+    if (!inserted) {
+      throw InputError(file.string(), "record " + info.record_id,
+                       "is also the record of " + existing->second.string());
+    }
+  }
+  return traces;
+}
+
+Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "cannot open the trace file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  Reader r(file.string(), buffer.str());
+  const TraceFileInfo read_info = ReadPreamble(r);
   Trace trace;
   TraceHeader& h = trace.header;
   h.route_id = r.Str();
@@ -354,14 +398,15 @@ int FirstJunctionIndex(const DenseRoute& route) {
   return 0;
 }
 
-void WriteRouteFiles(const std::filesystem::path& routes_dir, const Trace& trace,
-                     const RouteRecord& record, std::uint64_t seed, const CriteriaParams& params) {
+void WriteRouteFiles(const std::filesystem::path& routes_dir, const std::string& file_stem,
+                     const Trace& trace, const RouteRecord& record, std::uint64_t seed,
+                     const CriteriaParams& params) {
   TraceFileInfo info;
+  info.record_id = record.route_id;
   info.profile = params.profile;
   info.status_override = HarnessStatus(record);
   info.seed = seed;
-  const std::string id = trace.header.route_id.empty() ? record.route_id : trace.header.route_id;
-  WriteTrace(routes_dir / (id + ".trace"), trace, info);
+  WriteTrace(routes_dir / (file_stem + ".trace"), trace, info);
 
   RouteEvaluator evaluator(trace.header, params);
   for (const TickRecord& tick : trace.ticks) {
@@ -369,7 +414,7 @@ void WriteRouteFiles(const std::filesystem::path& routes_dir, const Trace& trace
   }
   using Json = nlohmann::ordered_json;
   Json json = Json::object();
-  json["route_id"] = id;
+  json["route_id"] = record.route_id;
   json["seed"] = seed;
   json["criteria_profile"] = params.profile;
   json["status"] = record.status;
@@ -407,7 +452,7 @@ void WriteRouteFiles(const std::filesystem::path& routes_dir, const Trace& trace
         Json{{"score", route.score}, {"passed", route.passed}, {"windows", windows}};
   }
   json["comfort"] = comfort;
-  WriteBytesAtomically(routes_dir / (id + ".loopbench.json"), json.dump(2) + "\n");
+  WriteBytesAtomically(routes_dir / (file_stem + ".loopbench.json"), json.dump(2) + "\n");
 }
 
 }  // namespace loopbench::metrics

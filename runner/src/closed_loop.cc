@@ -32,6 +32,59 @@ std::unique_ptr<sim::World> StartWorld(const PreparedEpisode& episode) {
   }
 }
 
+/// The point `s` m along a lane's centre line (clamped to its ends).
+Vec2 PointAlong(const routes::Lane& lane, double s) {
+  for (std::size_t i = 1; i < lane.shape.size(); ++i) {
+    const double step = Distance(lane.shape[i - 1], lane.shape[i]);
+    if (s <= step && step > 0.0)
+      return lane.shape[i - 1] + (lane.shape[i] - lane.shape[i - 1]) * (s / step);
+    s -= step;
+  }
+  return lane.shape.back();
+}
+
+/// What the outside-lanes and stop-sign criteria ask of the map (metrics::LaneFacts), from the
+/// nearest driving and parking lanes; the 0.5 m look-ahead (first successor at lane ends) only
+/// within 4 m of a stop sign, as RunningStopTest's quick distance test needs no more.
+LaneFacts MakeLaneFacts(const routes::RoadNetwork& network, const Pose2& pose,
+                        const std::vector<StopSign>& stop_signs) {
+  LaneFacts facts;
+  facts.known = true;
+  const auto driving = network.NearestLane(pose, routes::LaneType::kDriving);
+  if (driving) {
+    const routes::Lane& lane = network.lanes()[static_cast<std::size_t>(driving->lane)];
+    facts.driving_lane = driving->lane;
+    facts.driving_distance = Distance(pose.position, driving->projection.position);
+    facts.driving_width = lane.width;
+    facts.driving_heading = driving->projection.heading;
+    facts.driving_in_junction = lane.internal;
+  }
+  if (const auto parking = network.NearestLane(pose, routes::LaneType::kParking)) {
+    facts.parking_distance = Distance(pose.position, parking->projection.position);
+    facts.parking_width = network.lanes()[static_cast<std::size_t>(parking->lane)].width;
+  }
+  if (!driving) return facts;
+  const Vec2 start = driving->projection.position;
+  bool near_stop = false;
+  for (const StopSign& sign : stop_signs)
+    near_stop = near_stop || Distance(sign.centre, start) <= 4.0;
+  if (!near_stop) return facts;
+  facts.lookahead.push_back(start);
+  int lane = driving->lane;
+  double s = driving->s;
+  for (int i = 0; i < 8; ++i) {
+    s += 0.5;
+    while (s > network.lanes()[static_cast<std::size_t>(lane)].length) {
+      const auto next = network.ConnectionsFrom(lane);
+      if (next.empty()) return facts;
+      s -= network.lanes()[static_cast<std::size_t>(lane)].length;
+      lane = next.front()->via_lane >= 0 ? next.front()->via_lane : next.front()->to_lane;
+    }
+    facts.lookahead.push_back(PointAlong(network.lanes()[static_cast<std::size_t>(lane)], s));
+  }
+  return facts;
+}
+
 }  // namespace
 
 struct ClosedLoop::Impl {
@@ -104,6 +157,7 @@ struct ClosedLoop::Impl {
     if (record.background_vehicle_count > 0) {
       record.background_mean_speed = speed_sum / record.background_vehicle_count;
     }
+    record.lane = MakeLaneFacts(*episode.network, record.ego.pose, episode.header.stop_signs);
     return record;
   }
 

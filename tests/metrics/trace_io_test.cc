@@ -58,7 +58,7 @@ class TraceIo : public ::testing::Test {
 
 TEST_F(TraceIo, RoundTripIsExactAndRescoresToTheSameRecord) {
   const Trace trace = Rich();
-  WriteTrace(dir_ / "a.trace", trace, {"bench2drive", "", 1234});
+  WriteTrace(dir_ / "a.trace", trace, {"RouteScenario_1_rep0", "bench2drive", "", 1234});
   TraceFileInfo info;
   const Trace read = ReadTrace(dir_ / "a.trace", &info);
   EXPECT_EQ(info.seed, 1234u);
@@ -86,11 +86,15 @@ TEST_F(TraceIo, AHarnessStatusSurvivesTheRescore) {
   const Trace trace = Rich();
   RouteRecord record = EvaluateTrace(trace);
   record.status = "Failed - Agent crashed";
-  WriteRouteFiles(dir_, trace, record, 99);
+  record.route_id = "RouteScenario_1_rep3";
+  WriteRouteFiles(dir_, "1_rep3", trace, record, 99);
+  const auto traces = FindTraces(dir_);
+  ASSERT_EQ(traces.size(), 1u);
+  EXPECT_EQ(traces.begin()->first, "RouteScenario_1_rep3");
   TraceFileInfo info;
-  const Trace read = ReadTrace(dir_ / "RouteScenario_1_rep0.trace", &info);
+  const Trace read = ReadTrace(dir_ / "1_rep3.trace", &info);
   EXPECT_EQ(RescoreTrace(read, info).status, "Failed - Agent crashed");
-  std::ifstream json(dir_ / "RouteScenario_1_rep0.loopbench.json");
+  std::ifstream json(dir_ / "1_rep3.loopbench.json");
   std::stringstream text;
   text << json.rdbuf();
   EXPECT_NE(text.str().find("\"tick\": 40"), std::string::npos);  // the collision
@@ -120,7 +124,7 @@ TEST_F(TraceIo, RefusesTruncatedWrongMagicAndOtherVersions) {
   EXPECT_THROW(ReadTrace(write("half.trace", bytes.substr(0, bytes.size() / 2))), InputError);
   EXPECT_THROW(ReadTrace(write("magic.trace", "NOTATRACE" + bytes.substr(9))), InputError);
   std::string newer = bytes;
-  newer[8] = 2;
+  newer[8] = 2;  // the version follows the 8-byte magic
   try {
     ReadTrace(write("v2.trace", newer));
     FAIL() << "version 2 was accepted";

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "loopbench/common/trace.h"
@@ -14,6 +15,7 @@ namespace loopbench::metrics {
 
 /// What a trace file holds besides the trace: enough to recompute the route's record.
 struct TraceFileInfo {
+  std::string record_id;  ///< The route record's route_id (e.g. "RouteScenario_3_rep0").
   std::string profile{"bench2drive"};  ///< CriteriaParams profile the route was scored with.
   std::string status_override;  ///< A harness status (e.g. "Failed - Agent crashed"), or empty.
   std::uint64_t seed{0};        ///< The episode seed.
@@ -31,18 +33,25 @@ void WriteTrace(const std::filesystem::path& file, const Trace& trace, const Tra
 /// tick) and the reason for a wrong magic, another version, truncation or bad values.
 Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info = nullptr);
 
+/// Only the TraceFileInfo at the start of a trace file (cheap). @throws InputError as ReadTrace.
+TraceFileInfo ReadTraceInfo(const std::filesystem::path& file);
+
+/// Every trace file (*.trace) in `routes_dir`, by the record id it belongs to.
+/// @throws InputError when two traces claim the same record.
+std::map<std::string, std::filesystem::path> FindTraces(const std::filesystem::path& routes_dir);
+
 /// The status a record's trace cannot reproduce (a crash or set-up failure), else "".
 std::string HarnessStatus(const RouteRecord& record);
 
 /// Re-scores a trace file: the record the criteria give, with the stored harness status.
 RouteRecord RescoreTrace(const Trace& trace, const TraceFileInfo& info);
 
-/// Writes a route's loopbench files into `routes_dir`: <id>.trace (WriteTrace) and
-/// <id>.loopbench.json (every infraction with its tick and position, comfort per window in both
-/// modes, the first junction, the seed and the criteria profile). The runner calls it once per
+/// Writes a route's loopbench files into `routes_dir`: <file_stem>.trace (WriteTrace) and
+/// <file_stem>.loopbench.json (every infraction with its tick and position, comfort per window in
+/// both modes, the first junction, the seed and the criteria profile). The runner calls it once per
 /// route, after the record.
-void WriteRouteFiles(const std::filesystem::path& routes_dir, const Trace& trace,
-                     const RouteRecord& record, std::uint64_t seed,
+void WriteRouteFiles(const std::filesystem::path& routes_dir, const std::string& file_stem,
+                     const Trace& trace, const RouteRecord& record, std::uint64_t seed,
                      const CriteriaParams& params = {});
 
 /// 1-based index of the first dense-route point in a junction (0 when none).
