@@ -225,6 +225,9 @@ struct CameraRenderer::Impl {
   detail::DynamicScene dynamic;
   std::vector<detail::Vertex> sky;
   std::vector<float> depth_scratch;
+  std::vector<std::pair<double, const detail::DrawRange*>> visible;
+  std::vector<GLint> firsts;
+  std::vector<GLsizei> counts;
   struct Uniforms {
     GLint view_projection, eye, sun_direction, sun_colour, ambient, fog_colour, sky_reflection,
         fog_density, night, wetness, semantic;
@@ -284,33 +287,36 @@ struct CameraRenderer::Impl {
 
   // Draws the visible objects and tiles, nearest first so that the depth test rejects most
   // hidden fragments before shading.
-  void DrawScene(const View& view, std::size_t sky_first, bool with_sky) {
-    std::vector<std::pair<double, const detail::DrawRange*>> visible;
-    for (const detail::DrawRange& object : dynamic.objects) {
-      if (Visible(view, object.bounds, options.max_view_distance)) {
-        visible.emplace_back(CentreDistance2(view, object.bounds), &object);
-      }
-    }
-    std::stable_sort(visible.begin(), visible.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    glBindVertexArray(dynamic_vao);
-    for (const auto& [distance, range] : visible) {
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(range->first),
-                   static_cast<GLsizei>(range->count));
-    }
+  // Visible ranges, nearest first, drawn with one call.
+  void DrawRanges(const View& view, const std::vector<detail::DrawRange>& ranges,
+                  double max_distance) {
     visible.clear();
-    for (const detail::DrawRange& tile : scene.tiles) {
-      if (Visible(view, tile.bounds, options.max_view_distance)) {
-        visible.emplace_back(CentreDistance2(view, tile.bounds), &tile);
+    for (const detail::DrawRange& range : ranges) {
+      if (Visible(view, range.bounds, max_distance)) {
+        visible.emplace_back(CentreDistance2(view, range.bounds), &range);
       }
     }
+    if (visible.empty()) return;
     std::stable_sort(visible.begin(), visible.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    glBindVertexArray(static_vao);
+    firsts.clear();
+    counts.clear();
     for (const auto& [distance, range] : visible) {
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(range->first),
-                   static_cast<GLsizei>(range->count));
+      firsts.push_back(static_cast<GLint>(range->first));
+      counts.push_back(static_cast<GLsizei>(range->count));
     }
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(),
+                      static_cast<GLsizei>(firsts.size()));
+  }
+
+  // Draws the visible objects and tiles, nearest first so that the depth test rejects most
+  // hidden fragments before shading.
+  void DrawScene(const View& view, std::size_t sky_first, bool with_sky) {
+    glBindVertexArray(dynamic_vao);
+    DrawRanges(view, dynamic.objects, options.max_view_distance);
+    glBindVertexArray(static_vao);
+    DrawRanges(view, scene.detail_tiles, options.detail_distance);
+    DrawRanges(view, scene.tiles, options.max_view_distance);
     if (with_sky) {
       glBindVertexArray(dynamic_vao);
       glDrawArrays(GL_TRIANGLES, static_cast<GLint>(sky_first), static_cast<GLsizei>(sky.size()));
@@ -323,19 +329,21 @@ struct CameraRenderer::Impl {
     }
   }
 
-  CameraImage Start(const CameraSpec& camera) const {
-    CameraImage image;
+  // Names the image and sizes its buffers for `camera` (kept when they already fit).
+  void Start(const CameraSpec& camera, CameraImage& image) const {
     image.id = camera.id;
     image.width = camera.width;
     image.height = camera.height;
     CameraIntrinsics(camera, image.intrinsics);
     CameraExtrinsics(camera, image.extrinsics);
-    return image;
+    const std::size_t pixels =
+        static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
+    if (!camera.depth) image.depth.clear();
+    if (!camera.semantic) image.semantic.clear();
+    image.bgra.resize(4 * pixels);
   }
 
   void ReadColour(CameraImage& image) {
-    image.bgra.resize(static_cast<std::size_t>(image.width) *
-                      static_cast<std::size_t>(image.height) * 4);
     glReadPixels(0, 0, image.width, image.height, GL_BGRA, GL_UNSIGNED_BYTE, image.bgra.data());
   }
 };
@@ -429,6 +437,13 @@ std::vector<CameraImage> CameraRenderer::Render(const SceneSnapshot& snapshot) {
 
 std::vector<CameraImage> CameraRenderer::Render(const SceneSnapshot& snapshot,
                                                 const std::vector<CameraSpec>& rig) {
+  std::vector<CameraImage> images;
+  Render(snapshot, rig, images);
+  return images;
+}
+
+void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<CameraSpec>& rig,
+                            std::vector<CameraImage>& images) {
   CheckRig(rig, impl_->options);
   Impl& m = *impl_;
   m.MakeCurrent();
@@ -462,10 +477,11 @@ std::vector<CameraImage> CameraRenderer::Render(const SceneSnapshot& snapshot,
   glDisable(GL_DITHER);
   glEnable(GL_SCISSOR_TEST);
 
-  std::vector<CameraImage> images;
-  images.reserve(rig.size());
-  for (const CameraSpec& camera : rig) {
-    CameraImage image = m.Start(camera);
+  images.resize(rig.size());
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    const CameraSpec& camera = rig[c];
+    CameraImage& image = images[c];
+    m.Start(camera, image);
     const View view = MakeView(snapshot.ego, camera);
     glViewport(0, 0, camera.width, camera.height);
     glScissor(0, 0, camera.width, camera.height);  // glClear ignores the viewport
@@ -500,13 +516,18 @@ std::vector<CameraImage> CameraRenderer::Render(const SceneSnapshot& snapshot,
                    image.semantic.data());
       glPixelStorei(GL_PACK_ALIGNMENT, 4);
     }
-    images.push_back(std::move(image));
   }
   if (glGetError() != GL_NO_ERROR) GlFailure("a GL call failed while rendering");
-  return images;
 }
 
 std::vector<CameraImage> CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig) {
+  std::vector<CameraImage> images;
+  RenderClearOnly(rig, images);
+  return images;
+}
+
+void CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig,
+                                     std::vector<CameraImage>& images) {
   CheckRig(rig, impl_->options);
   Impl& m = *impl_;
   m.MakeCurrent();
@@ -518,17 +539,16 @@ std::vector<CameraImage> CameraRenderer::RenderClearOnly(const std::vector<Camer
   m.EnsureFramebuffer(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, m.framebuffer);
   glEnable(GL_SCISSOR_TEST);
-  std::vector<CameraImage> images;
-  for (const CameraSpec& camera : rig) {
-    CameraImage image = m.Start(camera);
+  images.resize(rig.size());
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    const CameraSpec& camera = rig[c];
+    m.Start(camera, images[c]);
     glViewport(0, 0, camera.width, camera.height);
     glScissor(0, 0, camera.width, camera.height);
     glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    m.ReadColour(image);
-    images.push_back(std::move(image));
+    m.ReadColour(images[c]);
   }
-  return images;
 }
 
 std::size_t CameraRenderer::static_triangle_count() const {

@@ -197,7 +197,8 @@ Rgb Scaled(Rgb c, double f) {
 }
 
 // Layers: drawn in this order inside a tile, nearest-first for early depth rejection.
-enum Layer { kObjects, kMarkings, kSidewalks, kRoads, kGround, kLayerCount };
+// kDetail (windows, lamps) goes into separate tiles that are drawn only near the camera.
+enum Layer { kObjects, kMarkings, kSidewalks, kRoads, kGround, kDetail, kLayerCount };
 
 class StaticBuilder {
  public:
@@ -428,7 +429,7 @@ class StaticBuilder {
 
   // One window band per floor and face; some glow at night.
   void Windows(const Footprint& footprint, double floors) {
-    MeshBuilder& mesh = At(kObjects);
+    MeshBuilder& mesh = At(kDetail);
     const Pose2& pose = footprint.pose;
     struct Face {
       double along, across;  // half extents: along the face, and the face's offset
@@ -486,12 +487,13 @@ class StaticBuilder {
                    height + 0.6);
         } else {
           // A street lamp at the kerb, its arm over the road.
+          MeshBuilder& lamp = At(kDetail);
           const Pose2 pole{at.ToWorld({0.0, half - 0.35}), at.heading};
-          mesh.SetMaterial(kPoleGrey, SemanticClass::kPole);
-          mesh.Box(pole, 0.16, 0.16, kKerbHeight, 6.6);
-          mesh.LocalBox(pole, 0.0, 0.8, 0.1, 1.6, 6.45, 6.55);
-          mesh.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow);
-          mesh.LocalBox(pole, 0.0, 1.45, 0.3, 0.6, 6.3, 6.45);
+          lamp.SetMaterial(kPoleGrey, SemanticClass::kPole);
+          lamp.Box(pole, 0.16, 0.16, kKerbHeight, 6.6);
+          lamp.LocalBox(pole, 0.0, 0.8, 0.1, 1.6, 6.45, 6.55);
+          lamp.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow);
+          lamp.LocalBox(pole, 0.0, 1.45, 0.3, 0.6, 6.3, 6.45);
         }
       }
     }
@@ -546,6 +548,7 @@ class StaticBuilder {
     long current_x = 0, current_y = 0;
     bool open = false;
     for (const auto& [key, vertices] : buckets) {
+      if (key.layer == kDetail) continue;
       if (!open || key.tx != current_x || key.ty != current_y) {
         scene.tiles.push_back({scene.vertices.size(), 0, {}});
         current_x = key.tx;
@@ -556,6 +559,13 @@ class StaticBuilder {
       for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
       scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
       tile.count += vertices.size();
+    }
+    for (const auto& [key, vertices] : buckets) {
+      if (key.layer != kDetail) continue;
+      DrawRange tile{scene.vertices.size(), vertices.size(), {}};
+      for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
+      scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
+      scene.detail_tiles.push_back(tile);
     }
     return scene;
   }

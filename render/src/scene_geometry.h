@@ -89,6 +89,7 @@ struct DrawRange {
 struct StaticScene {
   std::vector<Vertex> vertices;
   std::vector<DrawRange> tiles;
+  std::vector<DrawRange> detail_tiles;  ///< Windows and lamps: drawn only near the camera.
 };
 StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed);
 

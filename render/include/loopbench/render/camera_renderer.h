@@ -94,6 +94,7 @@ struct CameraRendererOptions {
   int max_width{4096};              ///< pixels.
   int max_height{4096};             ///< pixels.
   double max_view_distance{400.0};  ///< m; geometry farther than this is not drawn.
+  double detail_distance{120.0};    ///< m; windows and street lamps farther are not drawn.
 };
 
 /// Where the lamp of `state` (kRed, kYellow or kGreen) of the traffic light at `line` is: the
@@ -138,9 +139,15 @@ class CameraRenderer {
   std::vector<CameraImage> Render(const SceneSnapshot& snapshot,
                                   const std::vector<CameraSpec>& rig);
 
+  /// As above, into `images`, reusing their buffers (no allocation when the rig is unchanged).
+  void Render(const SceneSnapshot& snapshot, const std::vector<CameraSpec>& rig,
+              std::vector<CameraImage>& images);
+
   /// The floor for speed comparisons: clears each camera's viewport and reads it back exactly
   /// as Render does, drawing nothing.
   std::vector<CameraImage> RenderClearOnly(const std::vector<CameraSpec>& rig);
+  /// As above, reusing the buffers of `images`.
+  void RenderClearOnly(const std::vector<CameraSpec>& rig, std::vector<CameraImage>& images);
 
   /// Triangles in the static scene's vertex buffers.
   std::size_t static_triangle_count() const;
