@@ -193,8 +193,8 @@ class Child {
     const std::uint32_t n = std::uint32_t{header[0]} | (std::uint32_t{header[1]} << 8) |
                             (std::uint32_t{header[2]} << 16) | (std::uint32_t{header[3]} << 24);
     if (n > kMaxMessageBytes) {
-      throw ProtocolError("malformed message from the agent process " + during + ": frame length " +
-                          std::to_string(n) +
+      throw ProtocolError("malformed message from the agent process in answer to " + during +
+                          ": frame length " + std::to_string(n) +
                           " bytes exceeds 64 MiB (is it writing text to fd 3? each message is a "
                           "4-byte little-endian length, then that many bytes of JSON; see " +
                           kProtocolDoc + ")");
@@ -265,8 +265,8 @@ class Child {
       if (got < 0 && errno != ECONNRESET) throw ProtocolError(Errno("recv"));
       // End of stream, or reset when the process died with our message unread.
       if (got <= 0) {
-        throw ProtocolError("the agent process " + ExitDescription() + " " + during +
-                            " (its stderr, above, may say why)");
+        throw ProtocolError("the agent process " + ExitDescription() + " before answering " +
+                            during + " (its stderr, above, may say why)");
       }
       p += got;
       size -= static_cast<size_t>(got);
@@ -375,11 +375,11 @@ Json Parse(const std::string& body, const std::string& during) {
     if (body.find("NaN") != std::string::npos || body.find("Infinity") != std::string::npos) {
       hint = " (NaN and Infinity are not JSON: the planner produced a non-finite value)";
     }
-    throw ProtocolError("malformed message from the agent process " + during + ": " + error.what() +
-                        hint + "; see " + kProtocolDoc);
+    throw ProtocolError("malformed message from the agent process in answer to " + during + ": " +
+                        error.what() + hint + "; see " + kProtocolDoc);
   } catch (const ProtocolError& error) {
-    throw ProtocolError("malformed message from the agent process " + during + ": " + error.what() +
-                        "; see " + kProtocolDoc);
+    throw ProtocolError("malformed message from the agent process in answer to " + during + ": " +
+                        error.what() + "; see " + kProtocolDoc);
   }
 }
 
@@ -411,7 +411,7 @@ class ProcessPlanner final : public Planner {
   VehicleControl Step(const Observation& observation) override {
     ++step_;
     const std::string during =
-        "to step " + std::to_string(step_) + " (tick " + std::to_string(observation.tick) + ")";
+        "step " + std::to_string(step_) + " (tick " + std::to_string(observation.tick) + ")";
     Json reply;
     Guard([&] {
       if (!child_ || !child_->alive()) {
@@ -449,8 +449,9 @@ class ProcessPlanner final : public Planner {
                                  TargetPointInEgoFrame(observation));
     } catch (const ProtocolError& error) {
       // The process is fine; the reply is not. End the route, keep the process.
-      throw std::runtime_error("malformed '" + type + "' message from the agent process " + during +
-                               ": " + error.what() + "; see " + kProtocolDoc);
+      throw std::runtime_error("malformed '" + type +
+                               "' message from the agent process in answer to " + during + ": " +
+                               error.what() + "; see " + kProtocolDoc);
     }
   }
 
@@ -527,17 +528,17 @@ class ProcessPlanner final : public Planner {
     if (message["type"] == "error") {
       const auto text = message.find("message");
       throw AgentReported(
-          "the agent process reported an error " + during + ": " +
+          "the agent process reported an error in answer to " + during + ": " +
           (text != message.end() && text->is_string() ? text->get<std::string>() : message.dump()));
     }
     return message;
   }
 
   Json Expect(const std::string& what, double timeout, const char* type) {
-    const std::string during = "to " + what;
+    const std::string during = what;
     Json message = Receive(during, timeout);
     if (message["type"] != type) {
-      throw ProtocolError("malformed message from the agent process " + during +
+      throw ProtocolError("malformed message from the agent process in answer to " + during +
                           ": expected type '" + type + "', got " + message["type"].dump() +
                           "; see " + kProtocolDoc);
     }
@@ -547,7 +548,7 @@ class ProcessPlanner final : public Planner {
   Json ExpectReply(const std::string& during, double timeout) {
     Json message = Receive(during, timeout);
     if (message["type"] != "control" && message["type"] != "trajectory") {
-      throw ProtocolError("malformed message from the agent process " + during +
+      throw ProtocolError("malformed message from the agent process in answer to " + during +
                           ": expected type 'control' or 'trajectory', got " +
                           message["type"].dump() + "; see " + kProtocolDoc);
     }

@@ -107,7 +107,7 @@ TEST_F(ProcessPlannerTest, HangPastTheStepTimeoutIsKilledAndTheNextRouteRestarts
   planner->Step(observation_);
   planner->Step(observation_);
   const std::string message = ErrorOf([&] { planner->Step(observation_); });
-  EXPECT_NE(message.find("did not answer to step 3"), std::string::npos) << message;
+  EXPECT_NE(message.find("did not answer step 3"), std::string::npos) << message;
   EXPECT_NE(message.find("within 1 s"), std::string::npos) << message;
   // The next route gets a fresh process.
   planner->Reset(1);
@@ -167,7 +167,7 @@ TEST_F(ProcessPlannerTest, SilentOrWrongProtocolProcessesAreRefusedWithoutAHang)
   ProcessPlannerOptions options = Quick();
   options.setup_timeout = 1.0;
   const std::string silent = ErrorOf([&] { MakeProcessPlanner(EchoCommand("silent"), options); });
-  EXPECT_NE(silent.find("did not answer to the hello within 1 s"), std::string::npos) << silent;
+  EXPECT_NE(silent.find("did not answer the hello within 1 s"), std::string::npos) << silent;
   const std::string old = ErrorOf([&] { MakeProcessPlanner(EchoCommand("oldproto"), options); });
   EXPECT_NE(old.find("protocol version 99"), std::string::npos) << old;
 }
