@@ -294,7 +294,9 @@ TEST(ScenarioEngine, PedestrianCrossingWalkersStartAtTheDocumentedDistanceAndSpe
   // Before T the walkers are hidden.
   while (!run.episode().triggered()) {
     run.Drive(8.0, 0.05);
-    if (!run.episode().triggered()) EXPECT_FALSE(run.episode().FindActor("walker1")->visible);
+    if (!run.episode().triggered()) {
+      EXPECT_FALSE(run.episode().FindActor("walker1")->visible);
+    }
   }
   std::map<std::string, Vec2> start;
   for (const char* name : {"walker1", "walker2", "walker3"}) {
