@@ -967,6 +967,10 @@ struct ScenarioEpisode::Impl {
     for (const auto& [key, placement] : b.args.points) {
       hook.points[key] = Resolve(placement, &ego.pose).position;
     }
+    if (const auto junction = route.JunctionAfter(trigger_s, 1)) {
+      // The junction the hook is about (HandleJunctionScenario): its middle on the route.
+      hook.points["junction"] = route.At((junction->first + junction->second) / 2).position;
+    }
     return hook;
   }
 

@@ -3,3 +3,7 @@ loopbench_add_test(scenarios_test SOURCES suite_test.cc DEPS loopbench::scenario
 loopbench_add_test(scenario_language_test SOURCES scenario_test.cc
   DEPS loopbench::scenarios loopbench::routes LABEL unit)
 add_dependencies(scenario_language_test loopbench_towns)
+# The engine over the real World (SUMO in process).
+loopbench_add_test(scenario_sim_world_test SOURCES sim_world_test.cc
+  DEPS loopbench::scenarios loopbench::sim loopbench::routes LABEL integration)
+add_dependencies(scenario_sim_world_test loopbench_towns)
