@@ -57,16 +57,27 @@ EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& plann
     outcome.record = loop->evaluator().Finish(status_override);
     outcome.trace = loop->trace();
     outcome.final_actors = loop->actors();
+    outcome.record.index = episode.spec.index;
+    outcome.record.route_id = "RouteScenario_" + episode.spec.route_id + "_rep0";
+    outcome.record.town = episode.spec.town_name;
   } else {
     // The loop never started (the world or the planner could not be set up): nothing drove.
-    outcome.record = metrics::RouteEvaluator(episode.header, criteria).Finish(status_override);
-    outcome.trace.header = episode.header;
+    outcome = UnrunOutcome(episode, status_override, outcome.failure_reason, criteria);
   }
+  outcome.record.duration_system =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return outcome;
+}
+
+EpisodeOutcome UnrunOutcome(const PreparedEpisode& episode, const std::string& status,
+                            const std::string& reason, const metrics::CriteriaParams& criteria) {
+  EpisodeOutcome outcome;
+  outcome.record = metrics::RouteEvaluator(episode.header, criteria).Finish(status);
+  outcome.trace.header = episode.header;
+  outcome.failure_reason = reason;
   outcome.record.index = episode.spec.index;
   outcome.record.route_id = "RouteScenario_" + episode.spec.route_id + "_rep0";
   outcome.record.town = episode.spec.town_name;
-  outcome.record.duration_system =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return outcome;
 }
 

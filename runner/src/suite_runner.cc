@@ -3,47 +3,29 @@
 #include "loopbench/runner/suite_runner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "loopbench/agents/planner.h"
 #include "loopbench/common/error.h"
+#include "loopbench/common/random.h"
 #include "loopbench/metrics/results_io.h"
 #include "loopbench/metrics/tables.h"
+#include "loopbench/metrics/trace_io.h"
 #include "loopbench/render/bev.h"
 #include "loopbench/runner/episode.h"
 #include "loopbench/scenarios/suite.h"
 
+#include "run_files.h"
+#include "worker_pool.h"
+
 namespace loopbench::runner {
 
 namespace {
-
-/// Writes `text` to `file` through a temporary file and a rename, so a reader (or a kill)
-/// never sees half a file.
-void WriteFileAtomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw InputError(temporary.string(), "", "cannot write (disk full or no permission)");
-  }
-  std::filesystem::rename(temporary, file);
-}
-
-/// Refuses to mix two runs in one folder unless asked to overwrite.
-void PrepareOutputFolder(const RunOptions& options) {
-  const auto& dir = options.out_dir;
-  if (std::filesystem::exists(dir / "checkpoint.json") && !options.overwrite) {
-    throw InputError(dir.string(), "checkpoint.json",
-                     "the folder already holds a run; choose another --out or pass --overwrite");
-  }
-  std::error_code error;
-  std::filesystem::create_directories(dir / "routes", error);
-  if (error)
-    throw InputError(dir.string(), "", "cannot create the results folder: " + error.message());
-}
 
 /// A top view of the whole route at the end of the episode.
 void WriteBevPicture(const PreparedEpisode& episode, const EpisodeOutcome& outcome,
@@ -91,56 +73,262 @@ std::string FormatProgress(size_t done, size_t total, const metrics::RouteRecord
   return line;
 }
 
+/// Every per-route output is written here and only here: in the worker that ran the route, or,
+/// for a route whose worker died or hung, in the run process with an empty trace (no picture
+/// then: the run process keeps away from OpenCV, which may start threads, because it forks).
+void WriteRouteFiles(const RunOptions& options, const PreparedEpisode& episode,
+                     const RunEntry& entry, const EpisodeOutcome& outcome) {
+  const std::filesystem::path stem = options.out_dir / "routes" / entry.file_stem;
+  WriteFileAtomically(stem.string() + ".json", metrics::RecordToJson(outcome.record) + "\n");
+  metrics::WriteRouteFiles(stem.parent_path(), entry.file_stem, outcome.trace, outcome.record,
+                           entry.seed);
+  if (options.bev && !outcome.trace.ticks.empty()) {
+    WriteBevPicture(episode, outcome, stem.string() + "_bev.png");
+  }
+}
+
+/// Statuses a resume runs again, as Bench2Drive's route indexer does: the harness or the
+/// planner failed, which a second attempt may not.
+bool RetriedOnResume(const std::string& status) {
+  return status == "Failed - Simulation crashed" || status == "Failed - Agent crashed" ||
+         status == "Failed - TickRuntime";
+}
+
+/// The suite file and every town's net: resuming or merging against a changed one is refused.
+std::string SuiteHash(const std::filesystem::path& suite_file, const scenarios::Suite& suite) {
+  const auto read = [](const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  std::uint64_t hash = MixSeed(0, read(suite_file));
+  std::set<std::filesystem::path> towns;
+  for (const auto& episode : suite.episodes) {
+    if (towns.insert(episode.town).second) hash = MixSeed(hash, read(episode.town));
+  }
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+void CheckOptions(const RunOptions& options) {
+  const auto fail = [](const char* flag, const std::string& reason) {
+    throw InputError("command line", flag, reason);
+  };
+  if (options.workers < 0) fail("--workers", "must be 0 (one per core) or more");
+  if (options.repetitions < 1) fail("--repetitions", "must be 1 or more");
+  if (options.shard_count < 1 || options.shard_index < 1 ||
+      options.shard_index > options.shard_count) {
+    fail("--shard", "must be k/N with 1 <= k <= N");
+  }
+  if (!(options.route_timeout_s > 0.0)) fail("--route-timeout", "must be positive seconds");
+  if (options.resume && options.overwrite) fail("--resume", "cannot go with --overwrite");
+}
+
+RunIdentity MakeIdentity(const RunOptions& options, const std::filesystem::path& suite_file,
+                         const scenarios::Suite& suite, bool privileged) {
+  RunIdentity identity = BaseIdentity();
+  identity.suite_name = suite.name;
+  identity.suite_file = std::filesystem::absolute(suite_file).lexically_normal().string();
+  identity.suite_hash = SuiteHash(suite_file, suite);
+  identity.agent = options.agent;
+  identity.privileged = privileged;
+  identity.suite_seed = suite.seed;
+  identity.repetitions = options.repetitions;
+  identity.shard_index = options.shard_index;
+  identity.shard_count = options.shard_count;
+  identity.route_timeout_s = options.route_timeout_s;
+  // Route-major, index = route × K + repetition, as Bench2Drive's RouteIndexer numbers them.
+  for (const auto& spec : suite.episodes) {
+    for (int k = 0; k < options.repetitions; ++k) {
+      RunEntry entry;
+      entry.index = spec.index * options.repetitions + k;
+      entry.repetition = k;
+      entry.route_id = "RouteScenario_" + spec.route_id + "_rep" + std::to_string(k);
+      entry.file_stem =
+          options.repetitions == 1 ? spec.route_id : spec.route_id + "_rep" + std::to_string(k);
+      // Repetition 0 keeps the route's own seed, so a run without repetitions is unchanged.
+      entry.seed = k == 0 ? spec.seed : MixSeed(spec.seed, static_cast<std::uint64_t>(k));
+      identity.entries.push_back(entry);
+    }
+  }
+  return identity;
+}
+
+/// For --resume: the records of the run in the folder that count, by entry position.
+std::map<std::size_t, metrics::RouteRecord> RecordsToKeep(const RunOptions& options,
+                                                          const RunIdentity& identity) {
+  const auto& dir = options.out_dir;
+  if (!std::filesystem::exists(dir / "manifest.json")) {
+    throw InputError(dir.string(), "manifest.json",
+                     "there is no run here to resume; run without --resume");
+  }
+  const RunIdentity previous = ReadManifest(dir / "manifest.json");
+  std::string mismatch = IdentityMismatch(identity, previous);
+  if (mismatch.empty() && previous.shard_index != identity.shard_index) mismatch = "another shard";
+  if (!mismatch.empty() && !options.force) {
+    throw InputError((dir / "manifest.json").string(), "",
+                     "the run in this folder used " + mismatch +
+                         "; pass --force to resume it anyway, or choose another --out");
+  }
+  std::map<std::string, std::size_t> position;
+  for (const std::size_t i :
+       ShardSlice(identity.entries.size(), identity.shard_index, identity.shard_count)) {
+    position[identity.entries[i].route_id] = i;
+  }
+  std::map<std::size_t, metrics::RouteRecord> kept;
+  if (std::filesystem::exists(dir / "checkpoint.json")) {
+    for (auto& record : metrics::ReadRecords(dir / "checkpoint.json")) {
+      const auto found = position.find(record.route_id);
+      if (found == position.end() || RetriedOnResume(record.status)) continue;
+      kept.emplace(found->second, std::move(record));
+    }
+  }
+  std::error_code error;
+  std::filesystem::create_directories(dir / "routes", error);
+  if (error) throw InputError(dir.string(), "", "cannot create routes/: " + error.message());
+  return kept;
+}
+
+std::vector<metrics::RouteRecord> InOrder(const std::map<std::size_t, metrics::RouteRecord>& map) {
+  std::vector<metrics::RouteRecord> records;
+  records.reserve(map.size());
+  for (const auto& [position, record] : map) records.push_back(record);
+  return records;
+}
+
 }  // namespace
 
 RunSummary RunSuite(const RunOptions& options,
                     const std::function<void(const std::string&)>& progress) {
+  using Clock = std::chrono::steady_clock;
+  CheckOptions(options);
   // Everything that can be wrong with the input is found before the first tick.
-  const scenarios::Suite suite = scenarios::LoadSuite(scenarios::ResolveSuite(options.suite));
-  std::unique_ptr<agents::Planner> planner = agents::MakePlanner(options.agent);
+  const std::filesystem::path suite_file = scenarios::ResolveSuite(options.suite);
+  const scenarios::Suite suite = scenarios::LoadSuite(suite_file);
+  const bool privileged = agents::MakePlanner(options.agent)->privileged();
   const std::vector<PreparedEpisode> episodes = PrepareSuite(suite);
-  PrepareOutputFolder(options);
+  const RunIdentity identity = MakeIdentity(options, suite_file, suite, privileged);
+  const std::vector<std::size_t> slice =
+      ShardSlice(identity.entries.size(), options.shard_index, options.shard_count);
 
-  RunSummary run;
-  std::ostringstream timings;
-  timings << "{\n  \"routes\": [";
-  const int route_count = static_cast<int>(episodes.size());
-  for (const PreparedEpisode& episode : episodes) {
+  std::map<std::size_t, metrics::RouteRecord> records;
+  if (options.resume) {
+    records = RecordsToKeep(options, identity);
+  } else {
+    PrepareFreshFolder(options.out_dir, options.overwrite);
+  }
+  std::map<std::string, double> seconds = ReadTimings(options.out_dir / "timings.json");
+  WriteFileAtomically(options.out_dir / "manifest.json", ManifestJson(identity));
+  const std::filesystem::path work_dir = options.out_dir / ".work";
+  std::error_code error;
+  std::filesystem::remove_all(work_dir, error);
+  std::filesystem::create_directories(work_dir, error);
+  if (error) throw InputError(work_dir.string(), "", "cannot create: " + error.message());
+
+  std::vector<std::size_t> pending;
+  for (const std::size_t i : slice) {
+    if (!records.count(i)) pending.push_back(i);
+  }
+  const int cores = std::max(1, identity.machine_cores);
+  const int workers = std::max(
+      1, std::min(options.workers > 0 ? options.workers : cores, static_cast<int>(pending.size())));
+  const std::string shard =
+      std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
+  const auto started = Clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(Clock::now() - started).count();
+  };
+  const auto episode_of = [&](std::size_t i) -> const PreparedEpisode& {
+    return episodes[i / static_cast<std::size_t>(options.repetitions)];
+  };
+
+  // Runs in the worker: the route, its files, and its record for the run process.
+  const auto job = [&](std::size_t i) -> WorkerReply {
+    const RunEntry& entry = identity.entries[i];
+    PreparedEpisode episode = episode_of(i);
+    episode.spec.seed = entry.seed;
+    const std::unique_ptr<agents::Planner> planner = options.make_planner
+                                                         ? options.make_planner(entry.route_id)
+                                                         : agents::MakePlanner(options.agent);
     EpisodeOutcome outcome = RunEpisode(episode, *planner);
-    timings << (run.records.empty() ? "\n" : ",\n") << "    {\"route_id\": \""
-            << outcome.record.route_id
-            << "\", \"duration_system\": " << outcome.record.duration_system << "}";
+    outcome.record.route_id = entry.route_id;
+    outcome.record.index = entry.index;
+    const double wall = outcome.record.duration_system;
     // Wall time is not deterministic: it lives in timings.json only.
     outcome.record.duration_system = 0.0;
-    if (!outcome.failure_reason.empty() && progress) {
-      progress("  " + outcome.record.route_id + ": " + outcome.failure_reason);
-    }
-    WriteFileAtomically(options.out_dir / "routes" / (episode.spec.route_id + ".json"),
-                        metrics::RecordToJson(outcome.record) + "\n");
-    if (options.bev) {
-      WriteBevPicture(episode, outcome,
-                      options.out_dir / "routes" / (episode.spec.route_id + "_bev.png"));
-    }
-    run.records.push_back(outcome.record);
-    metrics::WriteCheckpoint(options.out_dir / "checkpoint.json", run.records, route_count);
-    if (progress) progress(FormatProgress(run.records.size(), episodes.size(), outcome.record));
-  }
-  timings << "\n  ]\n}\n";
+    WriteRouteFiles(options, episode, entry, outcome);
+    metrics::WriteCheckpoint(work_dir / (entry.file_stem + ".json"), {outcome.record}, 1);
+    char text[40];
+    std::snprintf(text, sizeof text, "%.6f\n", wall);
+    return {0, text + outcome.failure_reason};
+  };
 
-  metrics::WriteMerged(options.out_dir / "merged.json", run.records, route_count);
-  run.summary = metrics::Summarise(run.records, route_count);
-  run.table_markdown =
-      metrics::FormatLeaderboardMarkdown({{options.agent + " on " + suite.name, run.summary}});
-  WriteFileAtomically(options.out_dir / "leaderboard.md", run.table_markdown);
-  WriteFileAtomically(options.out_dir / "timings.json", timings.str());
-  std::ostringstream manifest;
-  manifest << "{\n  \"loopbench_version\": \"" << LOOPBENCH_VERSION << "\",\n  \"suite\": \""
-           << suite.name << "\",\n  \"suite_file\": \"" << suite.file.string()
-           << "\",\n  \"agent\": \"" << options.agent
-           << "\",\n  \"privileged\": " << (planner->privileged() ? "true" : "false")
-           << ",\n  \"suite_seed\": " << suite.seed << ",\n  \"routes\": " << route_count
-           << "\n}\n";
-  WriteFileAtomically(options.out_dir / "manifest.json", manifest.str());
+  int ran = 0;
+  // Runs in the run process as each worker ends, in completion order.
+  const auto done = [&](std::size_t i, const WorkerEnd& end) {
+    const RunEntry& entry = identity.entries[i];
+    const std::filesystem::path result = work_dir / (entry.file_stem + ".json");
+    metrics::RouteRecord record;
+    std::string reason;
+    if (end.kind == WorkerEnd::Kind::kOutputError) {
+      throw InputError(options.out_dir.string(), "routes/" + entry.file_stem,
+                       end.message +
+                           "; the routes finished so far are kept in checkpoint.json: free "
+                           "space and rerun with --resume");
+    }
+    if (end.kind == WorkerEnd::Kind::kFinished && std::filesystem::exists(result)) {
+      record = metrics::ReadRecords(result).at(0);
+      std::filesystem::remove(result, error);
+      const std::size_t newline = end.message.find('\n');
+      seconds[entry.route_id] = std::strtod(end.message.c_str(), nullptr);
+      if (newline != std::string::npos) reason = end.message.substr(newline + 1);
+    } else {
+      const bool timed_out = end.kind == WorkerEnd::Kind::kTimedOut;
+      PreparedEpisode episode = episode_of(i);
+      EpisodeOutcome outcome = UnrunOutcome(
+          episode, timed_out ? "Failed - TickRuntime" : "Failed - Simulation crashed",
+          end.kind == WorkerEnd::Kind::kFinished ? "the worker wrote no result" : end.message);
+      outcome.record.route_id = entry.route_id;
+      outcome.record.index = entry.index;
+      WriteRouteFiles(options, episode, entry, outcome);
+      record = outcome.record;
+      reason = outcome.failure_reason;
+      seconds[entry.route_id] = timed_out ? options.route_timeout_s : 0.0;
+    }
+    records[i] = record;
+    ++ran;
+    const std::vector<metrics::RouteRecord> in_order = InOrder(records);
+    WriteProgressCheckpoint(options.out_dir, in_order, identity);
+    WriteTimings(options.out_dir / "timings.json", workers, shard, elapsed(), in_order, seconds);
+
+    RunProgress state;
+    state.done = static_cast<int>(records.size());
+    state.total = static_cast<int>(slice.size());
+    double ds_sum = 0.0;
+    for (const auto& [position, kept] : records) {
+      ds_sum += kept.score_composed;
+      if (kept.status.rfind("Failed", 0) == 0) ++state.failed;
+    }
+    state.driving_score = ds_sum / state.done;
+    state.elapsed_s = elapsed();
+    state.eta_s = state.elapsed_s / ran * (state.total - state.done);
+    state.line = FormatProgress(records.size(), slice.size(), record);
+    state.reason = reason;
+    if (progress) {
+      if (!reason.empty()) progress("  " + record.route_id + ": " + reason);
+      progress(state.line);
+    }
+    if (options.on_progress) options.on_progress(state);
+  };
+
+  RunInWorkers(pending, workers, options.route_timeout_s, job, done);
+  std::filesystem::remove_all(work_dir, error);
+
+  const std::vector<metrics::RouteRecord> in_order = InOrder(records);
+  RunSummary run = WriteFinalFiles(options.out_dir, identity, in_order);
+  WriteTimings(options.out_dir / "timings.json", workers, shard, elapsed(), in_order, seconds);
   return run;
 }
 

@@ -1,2 +1,4 @@
 loopbench_add_test(runner_integration_test SOURCES episode_test.cc suite_runner_test.cc
   DEPS loopbench::runner loopbench::scenarios loopbench::metrics LABEL integration)
+loopbench_add_test(runner_parallel_test SOURCES parallel_runner_test.cc
+  DEPS loopbench::runner loopbench::metrics LABEL integration)

@@ -40,4 +40,10 @@ struct EpisodeOutcome {
 EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& planner,
                           const metrics::CriteriaParams& criteria = {});
 
+/// The outcome of an episode that never drove (its set-up failed, or its worker process died
+/// or hung and took its trace with it): no ticks, RC 0, the given status and reason.
+EpisodeOutcome UnrunOutcome(const PreparedEpisode& episode, const std::string& status,
+                            const std::string& reason,
+                            const metrics::CriteriaParams& criteria = {});
+
 }  // namespace loopbench::runner
