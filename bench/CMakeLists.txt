@@ -23,13 +23,3 @@ target_compile_definitions(loopbench_bench PRIVATE
   LOOPBENCH_EXAMPLE_PLUGIN="$<TARGET_FILE:loopbench_example_plugin>"
   LOOPBENCH_PYTHON="${LOOPBENCH_BENCH_PYTHON}" LOOPBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(loopbench_bench loopbench_example_plugin)
-# agents_bench.cc: per-step overhead of built-in, plugin and process planners.
-if(EXISTS /usr/bin/python3)
-  set(LOOPBENCH_BENCH_PYTHON /usr/bin/python3)
-else()
-  set(LOOPBENCH_BENCH_PYTHON python3)
-endif()
-target_compile_definitions(loopbench_bench PRIVATE
-  LOOPBENCH_EXAMPLE_PLUGIN="$<TARGET_FILE:loopbench_example_plugin>"
-  LOOPBENCH_PYTHON="${LOOPBENCH_BENCH_PYTHON}" LOOPBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(loopbench_bench loopbench_example_plugin)
