@@ -267,7 +267,7 @@ RunIdentity ReadManifest(const std::filesystem::path& file) {
 
 std::string IdentityMismatch(const RunIdentity& expected, const RunIdentity& found) {
   const auto differ = [](const char* what, const std::string& a, const std::string& b) {
-    return a == b ? std::string() : std::string(what) + " '" + b + "' (expected '" + a + "')";
+    return a == b ? std::string() : std::string(what) + " '" + b + "' (not '" + a + "')";
   };
   for (const std::string& reason : {differ("suite", expected.suite_name, found.suite_name),
                                     differ("suite hash", expected.suite_hash, found.suite_hash),
