@@ -2,10 +2,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "loopbench/runner/closed_loop.h"
 
+#include <algorithm>
 #include <optional>
 
 #include "loopbench/agents/route_navigator.h"
+#include "loopbench/common/error.h"
 #include "loopbench/common/random.h"
+#include "loopbench/scenarios/scenario_episode.h"
+#include "loopbench/scenarios/sim_world.h"
 #include "loopbench/sim/world.h"
 
 #include "scripted_actor.h"
@@ -14,21 +18,36 @@ namespace loopbench::runner {
 
 namespace {
 
-sim::WorldParams MakeWorldParams(const PreparedEpisode& episode) {
+sim::WorldParams MakeWorldParams(const PreparedEpisode& episode, const Pose2& ego_start) {
   sim::WorldParams params;
   params.net_file = episode.spec.town;
   params.seed = MixSeed(episode.spec.seed, "traffic");
-  params.ego_start = episode.header.route.points.front().pose;
+  params.ego_start = ego_start;
   params.background_vehicles = episode.spec.background_vehicles;
+  // SUMO then knows the ego's links, so traffic on minor roads yields to it at junctions.
+  for (const RoutePoint& point : episode.header.route.points) {
+    params.ego_route.push_back(point.pose.position);
+  }
   return params;
 }
 
 /// Starts the world, turning any failure into a SimulationError.
-std::unique_ptr<sim::World> StartWorld(const PreparedEpisode& episode) {
+std::unique_ptr<sim::World> StartWorld(const PreparedEpisode& episode, const Pose2& ego_start) {
   try {
-    return std::make_unique<sim::World>(MakeWorldParams(episode));
+    return std::make_unique<sim::World>(MakeWorldParams(episode, ego_start));
   } catch (const std::exception& error) {
     throw SimulationError(std::string("simulation set-up: ") + error.what());
+  }
+}
+
+/// Resolves the route's scenario on its map (nullopt for a plain route).
+std::optional<scenarios::ScenarioEpisode> MakeScenario(const PreparedEpisode& episode) {
+  if (!episode.spec.scenario) return std::nullopt;
+  try {
+    return scenarios::ScenarioEpisode(episode.spec.scenario, *episode.network, episode.header.route,
+                                      MixSeed(episode.spec.seed, "scenario"));
+  } catch (const std::exception& error) {
+    throw ScenarioRefusedError(error.what());
   }
 }
 
@@ -95,7 +114,10 @@ struct ClosedLoop::Impl {
   metrics::RouteEvaluator evaluator;
   Trace trace;
   std::vector<ScriptedActorController> actors;
+  std::optional<scenarios::ScenarioEpisode> scenario;  ///< Null for a plain route.
   std::unique_ptr<sim::World> world;
+  std::unique_ptr<scenarios::ScenarioWorld> scenario_world;  ///< Over `world`, for `scenario`.
+  scenarios::ScenarioTickResult scenario_state;              ///< After the last tick.
   /// One per stop line of the route, as the world shows them now: read once per tick, after
   /// the step, and used both for that tick's record and the next tick's observation.
   std::vector<SignalState> signals;
@@ -106,8 +128,19 @@ struct ClosedLoop::Impl {
         global_plan(agents::DownsampleRoute(e.header.route)),
         navigator(global_plan),
         evaluator(e.header, criteria),
-        world(StartWorld(e)) {
+        scenario(MakeScenario(e)),
+        world(StartWorld(e, scenario && scenario->ego_start()
+                                ? *scenario->ego_start()
+                                : e.header.route.points.front().pose)) {
     trace.header = e.header;
+    if (scenario) {
+      scenario_world = scenarios::MakeSimWorld(*world, *e.network);
+      try {
+        scenario->Start(*scenario_world);
+      } catch (const std::exception& error) {
+        throw ScenarioRefusedError(error.what());
+      }
+    }
     for (const auto& actor_spec : e.spec.actors) {
       const sim::ScriptedActorSpec spec{actor_spec.kind, actor_spec.pose, actor_spec.length,
                                         actor_spec.width};
@@ -115,6 +148,15 @@ struct ClosedLoop::Impl {
     }
     ReadSignals();
   }
+
+  // The scenario acts on the world it was started with: stop it first, the world last.
+  ~Impl() {
+    scenario.reset();
+    scenario_world.reset();
+    world.reset();
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
 
   void ReadSignals() {
     signals.clear();
@@ -158,17 +200,39 @@ struct ClosedLoop::Impl {
       record.background_mean_speed = speed_sum / record.background_vehicle_count;
     }
     record.lane = MakeLaneFacts(*episode.network, record.ego.pose, episode.header.stop_signs);
+    if (scenario) RecordScenario(&record);
     return record;
   }
 
+  /// What the scenario decided this tick, in the terms of the route criteria.
+  void RecordScenario(TickRecord* record) const {
+    record->blocked_test_active = !scenario_state.suspend_agent_blocked;
+    record->wrong_direction_test_active = scenario_state.wrong_direction_test;
+    for (const scenarios::CriterionEvent& event : scenario_state.events) {
+      if (event.criterion == "scenario_timeout" && event.failed) ++record->scenario_timeouts;
+      if (event.criterion != "yield_to_emergency_vehicle") continue;
+      // The metrics criterion judges the ego against the vehicle's pose as the test ends.
+      for (const auto& declared : scenario->scenario().criteria) {
+        if (declared.name != "yield_to_emergency_vehicle") continue;
+        if (const auto* vehicle = scenario->FindActor(declared.actor)) {
+          record->emergency_vehicle_checks.push_back({vehicle->id, vehicle->pose});
+        }
+      }
+    }
+  }
+
   VehicleControl Plan() {
+    VehicleControl control;
     try {
-      const VehicleControl control = planner.Step(Observe());
+      control = planner.Step(Observe());
       ValidateControl(control);
-      return control;
     } catch (const std::exception& error) {
       throw AgentError(std::string("planner: ") + error.what());
     }
+    // ControlLoss: the scenario perturbs what the planner asked for.
+    control.throttle = std::clamp(control.throttle + scenario_state.throttle_noise, 0.0, 1.0);
+    control.steer = std::clamp(control.steer + scenario_state.steer_noise, -1.0, 1.0);
+    return control;
   }
 
   void StepWorld(const VehicleControl& control) {
@@ -180,6 +244,14 @@ struct ClosedLoop::Impl {
       world->Step(control);
     } catch (const std::exception& error) {
       throw SimulationError(std::string("simulation: ") + error.what());
+    }
+    if (!scenario) return;
+    try {
+      scenario_state = scenario->Tick(world->tick(), world->ego(), world->actors());
+    } catch (const InputError& error) {
+      throw ScenarioRefusedError(error.what());
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("scenario: ") + error.what());
     }
   }
 };

@@ -2,15 +2,64 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "loopbench/runner/episode.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "loopbench/common/random.h"
 #include "loopbench/routes/route_planner.h"
 #include "loopbench/runner/closed_loop.h"
+#include "loopbench/scenarios/scenario_episode.h"
 
 namespace loopbench::runner {
+
+namespace {
+
+/// Stop signs whose approach the route drives, as RunningStopTest's trigger volumes: a box from
+/// the stop line 3 m back along the lane, as wide as the lane, axis-aligned as CARLA tests it.
+std::vector<StopSign> StopSignsOnRoute(const routes::RoadNetwork& network,
+                                       const DenseRoute& route) {
+  constexpr double kDepth = 3.0;       // m of lane before the line
+  constexpr double kOnRoute = 2.0;     // m from a route point
+  constexpr double kAligned = 0.7854;  // rad (45 degrees)
+  std::vector<StopSign> signs;
+  for (const routes::StopSignLine& line : network.StopSigns()) {
+    const bool driven =
+        std::any_of(route.points.begin(), route.points.end(), [&](const RoutePoint& p) {
+          return Distance(p.pose.position, line.pose.position) < kOnRoute &&
+                 std::abs(WrapAngle(p.pose.heading - line.pose.heading)) < kAligned;
+        });
+    if (!driven) continue;
+    const Vec2 back = line.pose.Forward() * (-kDepth);
+    const Vec2 corners[4] = {line.left, line.right, line.left + back, line.right + back};
+    Vec2 low = corners[0];
+    Vec2 high = corners[0];
+    for (const Vec2& corner : corners) {
+      low = {std::min(low.x, corner.x), std::min(low.y, corner.y)};
+      high = {std::max(high.x, corner.x), std::max(high.y, corner.y)};
+    }
+    signs.push_back(
+        {line.junction_id + "/" + line.lane_id, (low + high) * 0.5, (high - low) * 0.5});
+  }
+  return signs;
+}
+
+/// The record fields that say which route this was.
+void DescribeRoute(const PreparedEpisode& episode, metrics::RouteRecord* record) {
+  record->index = episode.spec.index;
+  record->route_id = "RouteScenario_" + episode.spec.route_id + "_rep0";
+  record->town = episode.spec.town_name;
+  if (episode.spec.scenario) {
+    const auto& scenario = *episode.spec.scenario;
+    record->scenario_type = scenario.type.empty() ? scenario.name : scenario.type;
+  }
+  if (episode.spec.weather >= 0) record->weather_id = std::to_string(episode.spec.weather);
+}
+
+}  // namespace
 
 std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite) {
   std::map<std::filesystem::path, std::shared_ptr<const routes::RoadNetwork>> networks;
@@ -24,6 +73,15 @@ std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite) {
     episode.header.route_id = spec.route_id;
     episode.header.route = routes::PlanRoute(*network, spec.keypoints, spec.source);
     episode.header.stop_lines = routes::StopLinesOnRoute(*network, episode.header.route);
+    episode.header.stop_signs = StopSignsOnRoute(*network, episode.header.route);
+    if (spec.scenario && episode.spec.refused.empty()) {
+      // A scenario that cannot resolve on this map is recorded as not run; the suite goes on.
+      const auto problems = scenarios::ScenarioEpisode::Check(
+          spec.scenario, *network, episode.header.route, MixSeed(spec.seed, "scenario"));
+      for (const auto& problem : problems) {
+        episode.spec.refused += (episode.spec.refused.empty() ? "" : "; ") + problem.ToString();
+      }
+    }
     prepared.push_back(std::move(episode));
   }
   return prepared;
@@ -31,6 +89,9 @@ std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite) {
 
 EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& planner,
                           const metrics::CriteriaParams& criteria) {
+  if (!episode.spec.refused.empty()) {
+    return UnrunOutcome(episode, kScenarioRefusedStatus, episode.spec.refused, criteria);
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeOutcome outcome;
   std::string status_override;
@@ -51,6 +112,10 @@ EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& plann
   } catch (const SimulationError& error) {
     status_override = "Failed - Simulation crashed";
     outcome.failure_reason = error.what();
+  } catch (const ScenarioRefusedError& error) {
+    loop.reset();  // nothing of a refused scenario is scored
+    status_override = kScenarioRefusedStatus;
+    outcome.failure_reason = error.what();
   }
 
   if (loop) {
@@ -59,7 +124,7 @@ EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& plann
     outcome.final_actors = loop->actors();
     outcome.record.index = episode.spec.index;
     outcome.record.route_id = "RouteScenario_" + episode.spec.route_id + "_rep0";
-    outcome.record.town = episode.spec.town_name;
+    DescribeRoute(episode, &outcome.record);
   } else {
     // The loop never started (the world or the planner could not be set up): nothing drove.
     outcome = UnrunOutcome(episode, status_override, outcome.failure_reason, criteria);
@@ -77,7 +142,7 @@ EpisodeOutcome UnrunOutcome(const PreparedEpisode& episode, const std::string& s
   outcome.failure_reason = reason;
   outcome.record.index = episode.spec.index;
   outcome.record.route_id = "RouteScenario_" + episode.spec.route_id + "_rep0";
-  outcome.record.town = episode.spec.town_name;
+  DescribeRoute(episode, &outcome.record);
   return outcome;
 }
 

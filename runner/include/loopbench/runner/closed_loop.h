@@ -25,6 +25,11 @@ class AgentSensorError : public AgentSetupError {
 class AgentError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+/// The route's scenario cannot be set up on its map (a placement, lane or spawn that does not
+/// resolve): the route is recorded as not run, with the reason.
+class ScenarioRefusedError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 /// The simulator failed (SUMO refused to start or errored mid-step): "Failed - Simulation crashed".
 class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
