@@ -200,7 +200,12 @@ std::string FormatTable(const Table& table, TableFormat format) {
       out += "\n";
       for (std::size_t r = 0; r < table.rows.size(); ++r) {
         out += "| " + EscapeCell(table.rows[r]) + " |";
-        for (const auto& value : table.values[r]) out += " " + Cell(value, "n/a") + " |";
+        for (const auto& value : table.values[r]) {
+          // Piecewise: GCC 12 at -O3 warns falsely (-Wrestrict) on "..." + std::string.
+          out += ' ';
+          out += Cell(value, "n/a");
+          out += " |";
+        }
         out += "\n";
       }
       for (const std::string& note : table.notes) out += "\n- " + EscapeCell(note);
@@ -232,7 +237,10 @@ std::string FormatTable(const Table& table, TableFormat format) {
       out += "\n";
       for (std::size_t r = 0; r < table.rows.size(); ++r) {
         out += CsvCell(table.rows[r]);
-        for (const auto& value : table.values[r]) out += "," + Cell(value, "");
+        for (const auto& value : table.values[r]) {
+          out += ',';
+          out += Cell(value, "");
+        }
         out += "\n";
       }
       break;

@@ -79,7 +79,8 @@ std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite) {
       const auto problems = scenarios::ScenarioEpisode::Check(
           spec.scenario, *network, episode.header.route, MixSeed(spec.seed, "scenario"));
       for (const auto& problem : problems) {
-        episode.spec.refused += (episode.spec.refused.empty() ? "" : "; ") + problem.ToString();
+        if (!episode.spec.refused.empty()) episode.spec.refused += "; ";
+        episode.spec.refused += problem.ToString();
       }
     }
     prepared.push_back(std::move(episode));

@@ -148,7 +148,9 @@ EpisodeSpec ParseScenarioRoute(const YamlReader& reader, const YAML::Node& node,
     }
   }
   for (const Diagnostic& diagnostic : diagnostics) {
-    episode.refused += (episode.refused.empty() ? "" : "\n") + diagnostic.ToString();
+    // Piecewise: GCC 12 at -O3 warns falsely (-Wrestrict) on "..." + std::string.
+    if (!episode.refused.empty()) episode.refused += '\n';
+    episode.refused += diagnostic.ToString();
   }
   episode.scenario = std::move(scenario);
   episode.seed = MixSeed(suite.seed, episode.route_id);
