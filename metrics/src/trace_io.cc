@@ -376,7 +376,8 @@ Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info) {
 std::string HarnessStatus(const RouteRecord& record) {
   for (const char* status :
        {"Failed - Simulation crashed", "Failed - Agent crashed",
-        "Failed - Agent couldn't be set up", "Failed - Agent's sensors were invalid"}) {
+        "Failed - Agent couldn't be set up", "Failed - Agent's sensors were invalid",
+        kStatusScenarioRefused}) {
     if (record.status == status) return status;
   }
   return "";

@@ -17,6 +17,10 @@ inline constexpr const char* kInfractionKeys[] = {
     "vehicle_blocked",    "yield_emergency_vehicle_infractions",
     "scenario_timeouts",  "min_speed_infractions"};
 
+/// The status of a route whose scenario could not be set up on its map: it was not run. Not a
+/// Bench2Drive status (Bench2Drive has no scenario language to refuse); it scores 0.
+inline constexpr const char* kStatusScenarioRefused = "Failed - Scenario refused";
+
 /// One route's result, as Bench2Drive's checkpoint record holds it.
 struct RouteRecord {
   std::string route_id;  ///< e.g. "RouteScenario_1711_rep0".

@@ -27,8 +27,8 @@ struct PreparedEpisode {
 /// @throws InputError on the first bad net or route, naming the file, place and reason.
 std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite);
 
-/// The status of a route whose scenario could not be set up on its map: it was not run.
-inline constexpr const char* kScenarioRefusedStatus = "Failed - Scenario refused";
+/// The status of a route whose scenario could not be set up on its map (it was not run).
+inline constexpr const char* kScenarioRefusedStatus = metrics::kStatusScenarioRefused;
 
 /// What one episode gives.
 struct EpisodeOutcome {
