@@ -945,8 +945,11 @@ struct ScenarioEpisode::Impl {
     const SignalState source_state = ParseState(Word(b, "source_state", "green"));
     for (const routes::Connection& connection : network.connections()) {
       if (connection.signal_id != signal || connection.link_index < 0) continue;
+      const bool ego_link = ego_links.contains({signal, connection.link_index});
+      // `others: normal` forces only the route's links (DOS's forced green on the ego's lane).
+      if (others == "normal" && !ego_link && source_lane < 0) continue;
       SignalState state = ParseState(others);
-      if (ego_links.contains({signal, connection.link_index})) state = ParseState(ego_state);
+      if (ego_link) state = ParseState(ego_state);
       // The source approach: any link from the source lane (or the lanes it feeds from).
       if (source_lane >= 0 && connection.from_lane == source_lane) state = source_state;
       world->OverrideSignal(signal, connection.link_index, state);
