@@ -7,3 +7,7 @@ add_dependencies(scenario_language_test loopbench_towns)
 loopbench_add_test(scenario_sim_world_test SOURCES sim_world_test.cc
   DEPS loopbench::scenarios loopbench::sim loopbench::routes LABEL integration)
 add_dependencies(scenario_sim_world_test loopbench_towns)
+# DOS: the four types, the dos100 cases on their towns and the walkers' trigger formulas.
+loopbench_add_test(scenario_dos_test SOURCES dos_test.cc
+  DEPS loopbench::scenarios loopbench::routes LABEL unit)
+add_dependencies(scenario_dos_test loopbench_towns)

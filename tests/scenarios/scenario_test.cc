@@ -218,7 +218,9 @@ parameters:
 }
 
 TEST(ScenarioTypes, AllFortyFourTypesParse) {
-  const auto names = ScenarioTypeNames();
+  auto names = ScenarioTypeNames();
+  // The DOS types (DOS_01..DOS_04) live beside Bench2Drive's; dos_test.cc covers them.
+  std::erase_if(names, [](const std::string& name) { return name.starts_with("DOS_"); });
   EXPECT_EQ(names.size(), 44u);
   for (const auto& name : names) {
     std::vector<Diagnostic> diagnostics;

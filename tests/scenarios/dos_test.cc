@@ -1,0 +1,194 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// DOS (catalogue section 3): the four types parse, every dos100 case resolves on its town, and
+// the walkers of DOS_01 / DOS_02 start at the time-to-arrival the DOS formulas give.
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "loopbench/routes/route_planner.h"
+#include "loopbench/routes/towns.h"
+#include "loopbench/scenarios/scenario_episode.h"
+#include "loopbench/scenarios/scenario_file.h"
+#include "loopbench/scenarios/suite.h"
+
+namespace loopbench::scenarios {
+namespace {
+
+const std::filesystem::path kSuites =
+    std::filesystem::path(LOOPBENCH_SOURCE_DIR) / "scenarios/suites";
+
+/// A world that records what the scenario asks of it.
+class RecordingWorld : public ScenarioWorld {
+ public:
+  ActorId Spawn(const ActorSpawn& spawn) override {
+    spawns.push_back(spawn);
+    return ActorId{static_cast<std::uint32_t>(spawns.size())};
+  }
+  void Move(ActorId, const Pose2&, Vec2) override {}
+  void Remove(ActorId) override { ++removed; }
+  void OverrideSignal(const std::string& signal, int link, SignalState state) override {
+    overrides.push_back({signal + "#" + std::to_string(link), state});
+  }
+  void ReleaseSignals() override { ++releases; }
+  void Background(const BackgroundHook& hook) override { hooks.push_back(hook); }
+
+  std::vector<ActorSpawn> spawns;
+  std::vector<std::pair<std::string, SignalState>> overrides;
+  std::vector<BackgroundHook> hooks;
+  int removed{0};
+  int releases{0};
+};
+
+/// A scenario file on its town and route, run with an ego that follows the route at a set speed.
+class ScenarioRun {
+ public:
+  explicit ScenarioRun(const std::filesystem::path& file, std::uint64_t seed = 1) {
+    scenario_ = std::make_shared<const Scenario>(LoadScenario(file));
+    network_ = std::make_unique<routes::RoadNetwork>(
+        routes::RoadNetwork::Load(routes::ResolveTown(scenario_->town)));
+    route_ = routes::PlanRoute(*network_, scenario_->keypoints, file.string());
+    episode_ = std::make_unique<ScenarioEpisode>(scenario_, *network_, route_, seed);
+    ego_.pose = episode_->ego_start().value_or(route_.points.front().pose);
+  }
+
+  /// Moves the ego `speed` m/s along the route (or along `lateral` m to its left) for `seconds`.
+  void Drive(double speed, double seconds, double lateral = 0.0) {
+    if (!started_) {
+      episode_->Start(world);
+      started_ = true;
+    }
+    const int ticks = static_cast<int>(std::lround(seconds / kTickSeconds));
+    for (int i = 0; i < ticks && !episode_->ended(); ++i) {
+      s_ += speed * kTickSeconds;
+      const Pose2 centre = PoseAt(s_);
+      ego_.pose = {centre.ToWorld({0.0, lateral}), centre.heading};
+      ego_.velocity = centre.Forward() * speed;
+      last_ = episode_->Tick(tick_++, ego_, {});
+      for (const auto& event : last_.events) events.push_back(event);
+    }
+  }
+
+  Pose2 PoseAt(double s) const {
+    double covered = 0.0;
+    for (size_t i = 1; i < route_.points.size(); ++i) {
+      const Pose2& a = route_.points[i - 1].pose;
+      const double step = Distance(a.position, route_.points[i].pose.position);
+      if (covered + step >= s) {
+        const Vec2 d = route_.points[i].pose.position - a.position;
+        return {a.position + d * ((s - covered) / step), std::atan2(d.y, d.x)};
+      }
+      covered += step;
+    }
+    return route_.points.back().pose;
+  }
+
+  ScenarioEpisode& episode() { return *episode_; }
+  const routes::RoadNetwork& network() const { return *network_; }
+  const EgoState& ego() const { return ego_; }
+  double s() const { return s_; }
+
+  RecordingWorld world;
+  std::vector<CriterionEvent> events;
+
+ private:
+  std::shared_ptr<const Scenario> scenario_;
+  std::unique_ptr<routes::RoadNetwork> network_;
+  DenseRoute route_;
+  std::unique_ptr<ScenarioEpisode> episode_;
+  EgoState ego_;
+  ScenarioTickResult last_;
+  bool started_{false};
+  Tick tick_{0};
+  double s_{0.0};
+};
+
+/// Drives at `speed` until the named walker moves; returns the ego's time to arrival at the
+/// collision point on the tick before it moved (the last tick the trigger did not hold).
+double TimeToArrivalWhenWalkerStarts(ScenarioRun& run, const std::string& walker, double speed,
+                                     double* first_moving_tta) {
+  while (!run.episode().triggered()) run.Drive(speed, 0.05);
+  const Pose2 collision = *run.episode().Point("collision");
+  const Vec2 start = run.episode().FindActor(walker)->pose.position;
+  double before = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    before = Distance(run.ego().pose.position, collision.position) / speed;
+    run.Drive(speed, 0.05);
+    const auto* state = run.episode().FindActor(walker);
+    if (state->removed || Distance(state->pose.position, start) > 1e-6) {
+      *first_moving_tta = Distance(run.ego().pose.position, collision.position) / speed;
+      return before;
+    }
+  }
+  ADD_FAILURE() << walker << " never started";
+  return 0.0;
+}
+
+TEST(DosTypes, FourTypesParseWithTheirNames) {
+  for (const char* name : {"DOS_01", "DOS_02", "DOS_03", "DOS_04"}) {
+    std::vector<Diagnostic> diagnostics;
+    const Scenario scenario = ParseScenarioFile(ScenarioTypeFile(name), &diagnostics);
+    EXPECT_TRUE(diagnostics.empty()) << name << ": " << diagnostics.front().ToString();
+    EXPECT_EQ(scenario.type, name);
+  }
+}
+
+TEST(DosTypes, Dos100HasTwentyFiveValidCasesPerTypeOnTheirTowns) {
+  ScenarioValidator validator;
+  std::map<std::string, int> per_type;
+  for (const auto& entry : std::filesystem::directory_iterator(kSuites / "dos100")) {
+    const auto diagnostics = validator.Validate(entry.path());
+    EXPECT_TRUE(diagnostics.empty()) << diagnostics.front().ToString();
+    const Scenario scenario = LoadScenario(entry.path());
+    EXPECT_EQ(scenario.name.substr(0, 6), scenario.type) << entry.path();
+    ++per_type[scenario.type];
+  }
+  EXPECT_EQ(per_type.size(), 4u);
+  for (const auto& [type, count] : per_type) EXPECT_EQ(count, 25) << type;
+}
+
+// DOS_01: ego TTA(P) < D / 3.0 + 0.8 - 0.12 n_lanes, D = P to the walker on the sidewalk.
+TEST(DosTrigger, ParkedCarsWalkerStartsAtTimeToArrivalOfTheFormula) {
+  struct Case {
+    const char* file;
+    int lane_hops;
+  };
+  // Case 1: town08, trucks in the right lane, sidewalk next (1 hop); case 2: inner lane (2 hops).
+  for (const Case c : {Case{"dos100/DOS_01_1.yaml", 1}, Case{"dos100/DOS_01_2.yaml", 2}}) {
+    for (const double speed : {3.0, 4.0}) {  // slow enough that T is outside the threshold
+      ScenarioRun run(kSuites / c.file);
+      while (!run.episode().triggered()) run.Drive(speed, 0.05);
+      const Pose2 collision = *run.episode().Point("collision");
+      const double d =
+          Distance(collision.position, run.episode().FindActor("walker")->pose.position);
+      const double threshold = d / 3.0 + 0.8 - 0.12 * c.lane_hops;
+      double after = 0.0;
+      const double before = TimeToArrivalWhenWalkerStarts(run, "walker", speed, &after);
+      EXPECT_GE(before, threshold - 1e-6) << c.file << " at " << speed << " m/s";
+      EXPECT_LT(after, threshold + 0.05 + 1e-6) << c.file;
+      EXPECT_GT(after, 0.0);
+    }
+  }
+}
+
+// DOS_02: after 0.45 s idle, ego TTA(P) < D / 3.6 + 0.35 - 0.45, D = P to walker 1 (1.75 w).
+TEST(DosTrigger, SuddenBrakeWalkersStartAtTimeToArrivalOfTheFormula) {
+  for (const double speed : {5.0, 8.0}) {
+    ScenarioRun run(kSuites / "dos100/DOS_02_1.yaml");
+    while (!run.episode().triggered()) run.Drive(speed, 0.05);
+    const Pose2 collision = *run.episode().Point("collision");
+    const double d =
+        Distance(collision.position, run.episode().FindActor("walker1")->pose.position);
+    EXPECT_NEAR(d, 1.75 * 4.0, 0.05);  // town08: 4.0 m lanes
+    const double threshold = d / 3.6 + 0.35 - 0.45;
+    double after = 0.0;
+    const double before = TimeToArrivalWhenWalkerStarts(run, "walker1", speed, &after);
+    EXPECT_GE(before, threshold - 1e-6) << speed << " m/s";
+    EXPECT_LT(after, threshold + 0.05 + 1e-6) << speed << " m/s";
+  }
+}
+
+}  // namespace
+}  // namespace loopbench::scenarios
