@@ -22,7 +22,30 @@ size_t RouteFollower::UpdateIndex(const DenseRoute& route, const EgoState& ego) 
   return index_;
 }
 
+double LateralProfile::At(size_t index) const {
+  if (offset == 0.0 || index < ramp_in_start || index > ramp_out_end) return 0.0;
+  if (index < full_start) {
+    return offset * static_cast<double>(index - ramp_in_start) /
+           static_cast<double>(std::max<size_t>(full_start - ramp_in_start, 1));
+  }
+  if (index > full_end) {
+    return offset * static_cast<double>(ramp_out_end - index) /
+           static_cast<double>(std::max<size_t>(ramp_out_end - full_end, 1));
+  }
+  return offset;
+}
+
+Vec2 LateralProfile::Shifted(const DenseRoute& route, size_t index) const {
+  const Pose2& pose = route.points[index].pose;
+  return pose.position + pose.Left() * At(index);
+}
+
 double RouteFollower::PurePursuitSteer(const DenseRoute& route, const EgoState& ego) const {
+  return PurePursuitSteer(route, ego, LateralProfile{});
+}
+
+double RouteFollower::PurePursuitSteer(const DenseRoute& route, const EgoState& ego,
+                                       const LateralProfile& profile) const {
   const auto& points = route.points;
   const double speed = ego.speed();
   const double lookahead = std::clamp(3.0 + 0.6 * speed, 4.0, 15.0);
@@ -30,10 +53,10 @@ double RouteFollower::PurePursuitSteer(const DenseRoute& route, const EgoState& 
   const Vec2 rear_axle = ego.pose.ToWorld({-kWheelbase / 2.0, 0.0});
   size_t target = index_;
   while (target + 1 < points.size() &&
-         Distance(points[target].pose.position, rear_axle) < lookahead) {
+         Distance(profile.Shifted(route, target), rear_axle) < lookahead) {
     ++target;
   }
-  const Vec2 local = Pose2{rear_axle, ego.pose.heading}.ToLocal(points[target].pose.position);
+  const Vec2 local = Pose2{rear_axle, ego.pose.heading}.ToLocal(profile.Shifted(route, target));
   const double distance_squared = std::max(Dot(local, local), 1e-6);
   const double curvature = 2.0 * local.y / distance_squared;  // positive: turn left
   const double wheel_angle = std::atan(kWheelbase * curvature);

@@ -14,6 +14,20 @@ inline constexpr double kMaxSteerAngle = 1.2217;  ///< rad at |steer| = 1.
 inline constexpr double kMaxAcceleration = 3.5;   ///< m/s^2 at full throttle.
 inline constexpr double kMaxBraking = 8.0;        ///< m/s^2 at full brake.
 
+/// A lateral shift of the route (m, positive left) by route index: zero outside
+/// [ramp_in_start, ramp_out_end], `offset` over [full_start, full_end], linear in between.
+struct LateralProfile {
+  size_t ramp_in_start{0};
+  size_t full_start{0};
+  size_t full_end{0};
+  size_t ramp_out_end{0};
+  double offset{0.0};
+
+  double At(size_t index) const;
+  /// The route point `index` moved sideways by At(index).
+  Vec2 Shifted(const DenseRoute& route, size_t index) const;
+};
+
 /// Follows a dense route: tracks the ego's route index and steers by pure pursuit.
 class RouteFollower {
  public:
@@ -24,6 +38,9 @@ class RouteFollower {
 
   /// Steer in [-1, 1] (CARLA sign: positive right) towards the route point `lookahead` m ahead.
   double PurePursuitSteer(const DenseRoute& route, const EgoState& ego) const;
+  /// The same towards the route shifted sideways by `profile`.
+  double PurePursuitSteer(const DenseRoute& route, const EgoState& ego,
+                          const LateralProfile& profile) const;
 
   /// The highest speed at which the route's curvature within `horizon` m keeps lateral
   /// acceleration under `max_lateral_acceleration`, capped by the speed limits there. m/s.

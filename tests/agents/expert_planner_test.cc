@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "expert_planner.h"
 
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "loopbench/agents/planner.h"
@@ -101,6 +103,53 @@ TEST_F(ExpertTest, LaneFollowDoesNotReactToACarAhead) {
   car.pose = {{20.0, 0.0}, 0.0};
   actors_.push_back(car);
   EXPECT_GT(blind.Step(observation_).throttle, 0.0);
+}
+
+// A parked car half in the ego lane on a two-way road: once held up behind it, the expert
+// pulls out to the left when the oncoming lane is clear, and waits while a car comes.
+TEST_F(ExpertTest, PassesAParkedCarOnlyWhenTheOncomingLaneIsClear) {
+  ActorView parked;
+  parked.id = ActorId{1};
+  parked.pose = {{30.0, -1.0}, 0.0};
+  parked.background = false;
+  ActorView oncoming;
+  oncoming.id = ActorId{2};
+  oncoming.pose = {{70.0, 3.5}, std::numbers::pi};
+  oncoming.velocity = {-13.89, 0.0};
+  oncoming.background = true;
+
+  const auto steer_after_holding = [&](const std::vector<ActorView>& actors) {
+    ExpertPlanner expert;
+    expert.Reset(0);
+    actors_ = actors;
+    SetEgo(15.0, 0.0);
+    VehicleControl control;
+    for (int tick = 0; tick < 60; ++tick) {  // 3 s stopped behind the car
+      observation_.time = 0.05 * tick;
+      control = expert.Step(observation_);
+    }
+    return control;
+  };
+  const VehicleControl clear = steer_after_holding({parked});
+  EXPECT_LT(clear.steer, -0.05);  // CARLA: negative steer turns left
+  EXPECT_GT(clear.throttle, 0.0);
+  const VehicleControl busy = steer_after_holding({parked, oncoming});
+  EXPECT_NEAR(busy.steer, 0.0, 1e-6);
+  EXPECT_GT(busy.brake, 0.0);
+}
+
+TEST_F(ExpertTest, DoesNotSwerveAroundACarThatHasJustStopped) {
+  ExpertPlanner expert;
+  expert.Reset(0);
+  ActorView stopped;
+  stopped.id = ActorId{1};
+  stopped.pose = {{25.0, 0.0}, 0.0};
+  actors_ = {stopped};
+  SetEgo(15.0, 0.0);
+  observation_.time = 0.5;
+  const VehicleControl control = expert.Step(observation_);
+  EXPECT_NEAR(control.steer, 0.0, 1e-6);
+  EXPECT_GT(control.brake, 0.0);
 }
 
 TEST(PlannerRegistry, KnowsTheBuiltInsAndNamesThemWhenAskedForAnUnknownOne) {
