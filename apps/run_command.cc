@@ -69,6 +69,8 @@ int Run(const Arguments& args) {
       options.overwrite = true;
     } else if (arg == "--bev") {
       options.bev = true;
+    } else if (arg == "--video") {
+      options.video = true;
     } else if (arg == "--workers") {
       options.workers = IntValue(args, &i);
     } else if (arg == "--resume") {
@@ -107,7 +109,7 @@ int Run(const Arguments& args) {
 
 LOOPBENCH_COMMAND(run, "run",
                   "run [--suite NAME|FILE] [--agent NAME] [--out DIR] [--overwrite] [--bev]\n"
-                  "    [--workers N] [--resume [--force]] [--repetitions K] [--shard k/N]\n"
+                  "    [--video] [--workers N] [--resume [--force]] [--repetitions K] [--shard k/N]\n"
                   "    [--route-timeout S]\n"
                   "    Runs every route of a suite with one planner and prints the leaderboard.\n"
                   "    --suite          built-in suite name or suite YAML file (default: "
@@ -117,6 +119,10 @@ LOOPBENCH_COMMAND(run, "run",
                   "    --overwrite      replace a run already in --out\n"
                   "    --bev            also write a top-view picture of each route "
                   "(routes/<id>_bev.png)\n"
+                  "    --video          also write a video of each route (routes/<id>.avi: six "
+                  "cameras, BEV,\n"
+                  "                     speed, command, infractions) and a still at each "
+                  "infraction\n"
                   "    --workers        worker processes, one route each at a time (default: "
                   "one per core)\n"
                   "    --resume         finish the run in --out (after a kill or a crash)\n"

@@ -3,11 +3,17 @@
 #include "loopbench/runner/closed_loop.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <numbers>
 #include <optional>
+#include <string>
 
 #include "loopbench/agents/route_navigator.h"
 #include "loopbench/common/error.h"
 #include "loopbench/common/random.h"
+#include "loopbench/render/bev.h"
+#include "loopbench/render/camera_renderer.h"
+#include "loopbench/render/video.h"
 #include "loopbench/scenarios/scenario_episode.h"
 #include "loopbench/scenarios/sim_world.h"
 #include "loopbench/sim/world.h"
@@ -104,7 +110,71 @@ LaneFacts MakeLaneFacts(const routes::RoadNetwork& network, const Pose2& pose,
   return facts;
 }
 
+/// The render weather of a Bench2Drive weather id; clear noon (weather 0) for none or unknown.
+WeatherParameters EpisodeWeather(int weather_id) {
+  return render::Bench2DriveWeather(weather_id).value_or(WeatherParameters{});
+}
+
+/// A stop sign beside each stop-sign line of the town, 1 m right of the line, facing traffic.
+std::vector<render::SceneProp> StopSignProps(const routes::RoadNetwork& network) {
+  std::vector<render::SceneProp> props;
+  for (const routes::StopSignLine& line : network.StopSigns()) {
+    const Vec2 right = line.right - line.pose.position;
+    const double half_width = Norm(right);
+    if (half_width <= 0.0) continue;
+    render::SceneProp sign;
+    sign.kind = render::PropKind::kStopSign;
+    sign.pose.position = line.right + right * (1.0 / half_width);
+    sign.pose.heading = WrapAngle(line.pose.heading + std::numbers::pi);
+    sign.length = 0.1;
+    sign.width = 0.75;
+    sign.height = 2.1;
+    props.push_back(sign);
+  }
+  return props;
+}
+
+/// Whether every camera the mosaic tiles is in `rig` (then the video reuses those images).
+bool HasMosaicCameras(const std::vector<CameraSpec>& rig) {
+  for (const std::string& id : render::MosaicLayout{}.order) {
+    if (std::none_of(rig.begin(), rig.end(),
+                     [&](const CameraSpec& camera) { return camera.id == id; })) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// "collisions_vehicle @ 12.3 s".
+std::string InfractionText(const metrics::InfractionDetail& detail) {
+  char time[32];
+  std::snprintf(time, sizeof time, " @ %.1f s", TickToSeconds(detail.tick));
+  return detail.key + time;
+}
+
 }  // namespace
+
+/// The cameras and pictures of one episode: the OSMesa renderer, the planner's images and the
+/// video's, rendered at most once per world tick (the images of the state after tick t serve
+/// both tick t's video frame and tick t + 1's observation).
+struct CameraState {
+  std::unique_ptr<render::CameraRenderer> renderer;
+  std::vector<CameraSpec> planner_rig;
+  std::vector<CameraImage> planner_images;
+  std::vector<render::SceneProp> props;
+  WeatherParameters weather;
+  std::optional<Tick> rendered_tick;
+
+  // Video (when `writer` is set).
+  VideoOptions video;
+  std::unique_ptr<render::VideoWriter> writer;
+  std::unique_ptr<render::BevRenderer> bev;
+  std::vector<CameraSpec> video_rig;  ///< Empty when the planner's images are reused.
+  std::vector<CameraImage> video_images;
+  std::vector<Vec2> ego_trail;
+  std::vector<std::string> infractions;
+  RoadOption command{RoadOption::kLaneFollow};
+};
 
 struct ClosedLoop::Impl {
   const PreparedEpisode& episode;
@@ -121,6 +191,7 @@ struct ClosedLoop::Impl {
   /// One per stop line of the route, as the world shows them now: read once per tick, after
   /// the step, and used both for that tick's record and the next tick's observation.
   std::vector<SignalState> signals;
+  std::optional<CameraState> cameras;  ///< Only when the planner asks for cameras or for video.
 
   Impl(const PreparedEpisode& e, agents::Planner& p, const metrics::CriteriaParams& criteria)
       : episode(e),
@@ -165,6 +236,115 @@ struct ClosedLoop::Impl {
     }
   }
 
+  /// Creates the renderer (and the video files) in this process. @throws AgentSensorError for
+  /// a rig the renderer refuses, SimulationError when OSMesa or the video cannot start.
+  void StartCameras(const SensorRequest& request, const VideoOptions& video) {
+    if (request.cameras.empty() && video.dir.empty()) return;
+    CameraState& state = cameras.emplace();
+    state.planner_rig = request.cameras;
+    state.weather = EpisodeWeather(episode.spec.weather);
+    state.props = StopSignProps(*episode.network);
+    try {
+      render::CameraRendererOptions options;
+      options.seed = MixSeed(episode.spec.seed, "town");
+      state.renderer = std::make_unique<render::CameraRenderer>(*episode.network, options);
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("cameras: ") + error.what());
+    }
+    if (!state.planner_rig.empty()) {
+      try {
+        render::CheckRig(state.planner_rig);
+      } catch (const std::exception& error) {
+        throw AgentSensorError(std::string("planner sensors: ") + error.what());
+      }
+    }
+    if (video.dir.empty()) return;
+    state.video = video;
+    if (!HasMosaicCameras(state.planner_rig)) {
+      for (CameraSpec camera : Bench2DriveCameraRig()) {
+        camera.width = video.camera_width;
+        camera.height = video.camera_height;
+        state.video_rig.push_back(camera);
+      }
+    }
+    try {
+      state.bev = std::make_unique<render::BevRenderer>(
+          *episode.network, render::BevParams{0.25, video.bev_size, video.bev_size});
+      state.writer = std::make_unique<render::VideoWriter>(video.dir / (video.stem + ".avi"));
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("video: ") + error.what());
+    }
+  }
+
+  /// Renders the cameras from the world as it is now, unless already done for this tick.
+  void RenderCameras() {
+    CameraState& state = *cameras;
+    if (state.rendered_tick == world->tick()) return;
+    render::SceneSnapshot snapshot;
+    snapshot.ego = world->ego();
+    snapshot.actors = world->actors();
+    snapshot.stop_lines = episode.header.stop_lines;
+    snapshot.signals = signals;
+    snapshot.props = state.props;
+    snapshot.weather = state.weather;
+    snapshot.frame = world->tick();
+    try {
+      if (!state.planner_rig.empty()) {
+        state.renderer->Render(snapshot, state.planner_rig, state.planner_images);
+      }
+      if (!state.video_rig.empty()) {
+        state.renderer->Render(snapshot, state.video_rig, state.video_images);
+      }
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("cameras: ") + error.what());
+    }
+    state.rendered_tick = world->tick();
+  }
+
+  /// One video frame of the state after this tick, and a still when it registered an infraction.
+  void WriteVideoFrame() {
+    if (!cameras || !cameras->writer) return;
+    CameraState& state = *cameras;
+    RenderCameras();
+    const EgoState& ego = world->ego();
+    state.ego_trail.push_back(ego.pose.position);
+    const std::vector<metrics::InfractionDetail> details = evaluator.Details();
+    const bool infraction_now = details.size() > state.infractions.size();
+    for (std::size_t i = state.infractions.size(); i < details.size(); ++i) {
+      state.infractions.push_back(InfractionText(details[i]));
+    }
+    render::BevFrame frame;
+    frame.centre = ego.pose.position;
+    frame.ego = ego;
+    frame.actors = world->actors();
+    frame.stop_lines = episode.header.stop_lines;
+    frame.signals = signals;
+    frame.route = &episode.header.route;
+    frame.ego_trail = state.ego_trail;
+    const render::BgrImage bev{state.bev->width(), state.bev->height(), state.bev->Render(frame)};
+    render::FrameOverlay overlay;
+    overlay.time = TickToSeconds(world->tick());
+    overlay.speed = ego.forward_speed();
+    overlay.command = std::string(ToString(state.command));
+    overlay.planner = state.video.planner;
+    overlay.infractions = state.infractions;
+    overlay.infraction_now = infraction_now;
+    render::MosaicLayout layout;
+    layout.tile_width = state.video.camera_width;
+    const auto& images = state.video_rig.empty() ? state.planner_images : state.video_images;
+    try {
+      const render::BgrImage mosaic = render::ComposeMosaic(images, bev, overlay, layout);
+      state.writer->Write(mosaic);
+      if (infraction_now) {
+        render::WritePng(state.video.dir / (state.video.stem + "_infraction_" +
+                                            std::to_string(world->tick()) + ".png"),
+                         mosaic);
+      }
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("video: ") + error.what());
+    }
+  }
+
   agents::Observation Observe() {
     agents::Observation observation;
     observation.tick = world->tick();
@@ -180,6 +360,15 @@ struct ClosedLoop::Impl {
       observation.actors = &world->actors();
       observation.stop_lines = &episode.header.stop_lines;
       observation.signals = &signals;
+    }
+    if (cameras) {
+      cameras->command = observation.command;
+      if (!cameras->planner_rig.empty()) {
+        RenderCameras();
+        for (const CameraImage& image : cameras->planner_images) {
+          observation.cameras.push_back(&image);
+        }
+      }
     }
     return observation;
   }
@@ -258,12 +447,19 @@ struct ClosedLoop::Impl {
 
 ClosedLoop::ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
                        const metrics::CriteriaParams& criteria)
+    : ClosedLoop(episode, planner, criteria, VideoOptions{}) {}
+
+ClosedLoop::ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
+                       const metrics::CriteriaParams& criteria, const VideoOptions& video)
     : impl_(std::make_unique<Impl>(episode, planner, criteria)) {
+  SensorRequest request;
   try {
-    agents::ValidateSensorRequest(planner.sensors());
+    request = planner.sensors();
+    agents::ValidateSensorRequest(request);
   } catch (const std::exception& error) {
     throw AgentSensorError(std::string("planner sensors: ") + error.what());
   }
+  impl_->StartCameras(request, video);
   try {
     planner.Reset(MixSeed(episode.spec.seed, "agent"));
   } catch (const std::exception& error) {
@@ -277,7 +473,9 @@ metrics::EndReason ClosedLoop::Tick() {
   impl_->StepWorld(impl_->Plan());
   impl_->ReadSignals();
   impl_->trace.ticks.push_back(impl_->Record());
-  return impl_->evaluator.Update(impl_->trace.ticks.back());
+  const metrics::EndReason reason = impl_->evaluator.Update(impl_->trace.ticks.back());
+  impl_->WriteVideoFrame();
+  return reason;
 }
 
 agents::Observation ClosedLoop::Observe() { return impl_->Observe(); }

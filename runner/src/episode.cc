@@ -90,6 +90,11 @@ std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite) {
 
 EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& planner,
                           const metrics::CriteriaParams& criteria) {
+  return RunEpisode(episode, planner, criteria, VideoOptions{});
+}
+
+EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& planner,
+                          const metrics::CriteriaParams& criteria, const VideoOptions& video) {
   if (!episode.spec.refused.empty()) {
     return UnrunOutcome(episode, kScenarioRefusedStatus, episode.spec.refused, criteria);
   }
@@ -98,7 +103,7 @@ EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& plann
   std::string status_override;
   std::optional<ClosedLoop> loop;
   try {
-    loop.emplace(episode, planner, criteria);
+    loop.emplace(episode, planner, criteria, video);
     while (loop->Tick() == metrics::EndReason::kNone) {
     }
   } catch (const AgentSensorError& error) {

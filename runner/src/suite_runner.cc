@@ -17,6 +17,7 @@
 #include "loopbench/metrics/tables.h"
 #include "loopbench/metrics/trace_io.h"
 #include "loopbench/render/bev.h"
+#include "loopbench/runner/closed_loop.h"
 #include "loopbench/runner/episode.h"
 #include "loopbench/scenarios/suite.h"
 
@@ -252,7 +253,13 @@ RunSummary RunSuite(const RunOptions& options,
     const std::unique_ptr<agents::Planner> planner = options.make_planner
                                                          ? options.make_planner(entry.route_id)
                                                          : agents::MakePlanner(options.agent);
-    EpisodeOutcome outcome = RunEpisode(episode, *planner);
+    VideoOptions video;
+    if (options.video) {
+      video.dir = options.out_dir / "routes";
+      video.stem = entry.file_stem;
+      video.planner = options.agent;
+    }
+    EpisodeOutcome outcome = RunEpisode(episode, *planner, {}, video);
     outcome.record.route_id = entry.route_id;
     outcome.record.index = entry.index;
     const double wall = outcome.record.duration_system;

@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "loopbench/agents/planner.h"
@@ -35,6 +37,19 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Pictures of a route for people (`loopbench run --video`), written by the loop as it drives:
+/// <dir>/<stem>.avi, one mosaic frame per tick (the six Bench2Drive cameras, the BEV, and speed,
+/// command and infractions overlaid), and <dir>/<stem>_infraction_<tick>.png on each tick that
+/// registers a new infraction. Off when `dir` is empty. Scores do not depend on it.
+struct VideoOptions {
+  std::filesystem::path dir;  ///< Folder of the files; empty: no video.
+  std::string stem;           ///< File name stem (the route's results file stem).
+  std::string planner;        ///< Planner name shown in the overlay.
+  int camera_width{320};      ///< pixels per camera of the video's rig.
+  int camera_height{180};     ///< pixels.
+  int bev_size{360};          ///< pixels, square, 0.25 m per pixel.
+};
+
 /// The closed loop of one episode: the world (and through it the process's one SUMO), the
 /// scripted actors, the planner's navigation state, the recorded trace and the criteria.
 /// RunEpisode drives it to the end; benchmarks drive it tick by tick. At most one exists per
@@ -45,6 +60,13 @@ class ClosedLoop {
   /// @throws SimulationError or AgentSetupError.
   ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
              const metrics::CriteriaParams& criteria = {});
+  /// As above, also writing the route's video and infraction stills. The OSMesa context the
+  /// cameras need is created here, in the calling (worker) process, only when the planner asks
+  /// for cameras or the video is on; failing to create it is a SimulationError that says so
+  /// ("Failed - Simulation crashed": the harness, not the planner, could not give the sensors).
+  /// @throws SimulationError, AgentSensorError or AgentSetupError.
+  ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
+             const metrics::CriteriaParams& criteria, const VideoOptions& video);
   ~ClosedLoop();
   ClosedLoop(const ClosedLoop&) = delete;
   ClosedLoop& operator=(const ClosedLoop&) = delete;
@@ -55,6 +77,8 @@ class ClosedLoop {
   metrics::EndReason Tick();
 
   /// The observation the planner would get now (advances the route navigator, as Tick does).
+  /// Cameras the planner asked for are rendered from the world as it is now; their pointers
+  /// stay valid until the next Observe or Tick.
   agents::Observation Observe();
 
   const Trace& trace() const;

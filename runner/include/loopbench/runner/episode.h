@@ -15,6 +15,8 @@
 
 namespace loopbench::runner {
 
+struct VideoOptions;
+
 /// An episode checked and planned before anything is simulated: its net loaded, its route
 /// planned. Immutable; shares the network with other episodes on the same town.
 struct PreparedEpisode {
@@ -42,6 +44,9 @@ struct EpisodeOutcome {
 /// route with Bench2Drive's status and a recorded reason.
 EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& planner,
                           const metrics::CriteriaParams& criteria = {});
+/// As above, also writing the route's video and infraction stills (VideoOptions).
+EpisodeOutcome RunEpisode(const PreparedEpisode& episode, agents::Planner& planner,
+                          const metrics::CriteriaParams& criteria, const VideoOptions& video);
 
 /// The outcome of an episode that never drove (its set-up failed, or its worker process died
 /// or hung and took its trace with it): no ticks, RC 0, the given status and reason.

@@ -32,11 +32,15 @@ struct RunOptions {
   bool overwrite{false};  ///< Replace an existing run in out_dir.
   bool bev{false};        ///< Write routes/<id>_bev.png: the route, the ego's
                           ///< trail and the last tick, seen from above.
-  int workers{0};         ///< Worker processes; 0: one per core.
-  bool resume{false};     ///< Finish the run in out_dir: keep its records, run the rest.
-  bool force{false};      ///< Resume even when out_dir's run used another suite or agent.
-  int repetitions{1};     ///< Runs of each route, with different seeds (route ids _rep<k>).
-  int shard_index{1};     ///< This process runs shard shard_index (1-based) of shard_count.
+  /// Write routes/<id>.avi (six cameras at 320x180 and the BEV, with speed, command and
+  /// infractions overlaid, one frame per tick) and routes/<id>_infraction_<tick>.png at each
+  /// new infraction. Rendered in the workers; the scores do not change.
+  bool video{false};
+  int workers{0};      ///< Worker processes; 0: one per core.
+  bool resume{false};  ///< Finish the run in out_dir: keep its records, run the rest.
+  bool force{false};   ///< Resume even when out_dir's run used another suite or agent.
+  int repetitions{1};  ///< Runs of each route, with different seeds (route ids _rep<k>).
+  int shard_index{1};  ///< This process runs shard shard_index (1-based) of shard_count.
   int shard_count{1};
   double route_timeout_s{1800.0};  ///< Wall-clock limit per route ("Failed - TickRuntime").
   /// Called after each route with where the run stands (for a progress bar).
