@@ -82,7 +82,7 @@ void WriteRouteFiles(const RunOptions& options, const PreparedEpisode& episode,
   const std::filesystem::path stem = options.out_dir / "routes" / entry.file_stem;
   WriteFileAtomically(stem.string() + ".json", metrics::RecordToJson(outcome.record) + "\n");
   metrics::WriteRouteFiles(stem.parent_path(), entry.file_stem, outcome.trace, outcome.record,
-                           entry.seed);
+                           entry.seed, metrics::ProfileByName(episode.spec.criteria_profile));
   if (options.bev && !outcome.trace.ticks.empty()) {
     WriteBevPicture(episode, outcome, stem.string() + "_bev.png");
   }
@@ -259,7 +259,8 @@ RunSummary RunSuite(const RunOptions& options,
       video.stem = entry.file_stem;
       video.planner = options.agent;
     }
-    EpisodeOutcome outcome = RunEpisode(episode, *planner, {}, video);
+    EpisodeOutcome outcome =
+        RunEpisode(episode, *planner, metrics::ProfileByName(episode.spec.criteria_profile), video);
     outcome.record.route_id = entry.route_id;
     outcome.record.index = entry.index;
     const double wall = outcome.record.duration_system;
@@ -296,7 +297,8 @@ RunSummary RunSuite(const RunOptions& options,
       PreparedEpisode episode = episode_of(i);
       EpisodeOutcome outcome = UnrunOutcome(
           episode, timed_out ? "Failed - TickRuntime" : "Failed - Simulation crashed",
-          end.kind == WorkerEnd::Kind::kFinished ? "the worker wrote no result" : end.message);
+          end.kind == WorkerEnd::Kind::kFinished ? "the worker wrote no result" : end.message,
+          metrics::ProfileByName(episode.spec.criteria_profile));
       outcome.record.route_id = entry.route_id;
       outcome.record.index = entry.index;
       WriteRouteFiles(options, episode, entry, outcome);

@@ -208,7 +208,8 @@ Suite LoadSuite(const std::filesystem::path& file) {
         "malformed YAML: " + error.msg);
   }
   const YamlReader reader(file);
-  reader.RequireKeys(root, {"name", "town", "seed", "background_vehicles", "routes"}, "the suite");
+  reader.RequireKeys(root, {"name", "town", "seed", "background_vehicles", "criteria", "routes"},
+                     "the suite");
   Suite suite;
   suite.file = file;
   suite.name = reader.String(reader.Required(root, "name", "the suite"), "suite name");
@@ -229,6 +230,14 @@ Suite LoadSuite(const std::filesystem::path& file) {
       root["background_vehicles"]
           ? static_cast<int>(reader.Number(root["background_vehicles"], "background_vehicles"))
           : 0;
+  std::string criteria_profile = "bench2drive";
+  if (const YAML::Node criteria = root["criteria"]) {
+    criteria_profile = reader.String(criteria, "criteria");
+    if (criteria_profile != "bench2drive" && criteria_profile != "dos") {
+      reader.Fail(criteria,
+                  "unknown criteria profile '" + criteria_profile + "' (bench2drive, dos)");
+    }
+  }
   const YAML::Node routes = reader.Required(root, "routes", "the suite");
   if (!routes.IsSequence() || routes.size() == 0)
     reader.Fail(routes, "routes must be a non-empty list");
@@ -238,6 +247,7 @@ Suite LoadSuite(const std::filesystem::path& file) {
     if (!ids.insert(episode.route_id).second) {
       reader.Fail(route, "duplicate route id '" + episode.route_id + "'");
     }
+    episode.criteria_profile = criteria_profile;
     episode.index = static_cast<int>(suite.episodes.size());
     suite.episodes.push_back(std::move(episode));
   }

@@ -2,6 +2,7 @@
 name: dos100
 seed: 2000
 background_vehicles: 20
+criteria: dos  # DOS's protocol: 180 s blocked, its route timeout, no tick limit
 routes:
   - scenario: dos100/DOS_01_1.yaml
   - scenario: dos100/DOS_01_2.yaml

@@ -116,6 +116,19 @@ TEST_F(SuiteFileTest, UnknownTownIsRefused) {
   EXPECT_NE(message.find("atlantis"), std::string::npos) << message;
 }
 
+TEST_F(SuiteFileTest, CriteriaProfileReachesEveryRouteAndUnknownOnesAreRefused) {
+  const Suite plain = LoadSuite(Write(kValidSuite));
+  EXPECT_EQ(plain.episodes[0].criteria_profile, "bench2drive");
+  const Suite dos =
+      LoadSuite(Write(std::string(kValidSuite).replace(0, 10, "name: tiny\ncriteria: dos")));
+  ASSERT_EQ(dos.episodes.size(), 2u);
+  EXPECT_EQ(dos.episodes[1].criteria_profile, "dos");
+  const std::string message =
+      ErrorOf(std::string(kValidSuite).replace(0, 10, "name: tiny\ncriteria: carla"));
+  EXPECT_NE(message.find("unknown criteria profile 'carla'"), std::string::npos) << message;
+  EXPECT_NE(message.find("line 2"), std::string::npos) << message;
+}
+
 TEST_F(SuiteFileTest, MissingFileIsRefused) {
   EXPECT_THROW(LoadSuite(dir_ / "nope.yaml"), InputError);
   EXPECT_THROW(ResolveSuite("no_such_suite"), InputError);

@@ -28,6 +28,9 @@ struct ScriptedActorSpec {
 /// One episode of a suite: a route on a town, its actors and seeds. Immutable.
 struct EpisodeSpec {
   std::string route_id;
+  /// The criteria profile the route is scored with: "bench2drive" or "dos" (the suite's
+  /// `criteria:` key; metrics::ProfileByName reads it).
+  std::string criteria_profile{"bench2drive"};
   int index{0};                ///< Position in the suite, from 0.
   std::filesystem::path town;  ///< The .net.xml.
   std::string town_name;
