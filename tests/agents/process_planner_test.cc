@@ -168,7 +168,8 @@ TEST_F(ProcessPlannerTest, SilentOrWrongProtocolProcessesAreRefusedWithoutAHang)
   options.setup_timeout = 1.0;
   const std::string silent = ErrorOf([&] { MakeProcessPlanner(EchoCommand("silent"), options); });
   EXPECT_NE(silent.find("did not answer the hello within 1 s"), std::string::npos) << silent;
-  const std::string old = ErrorOf([&] { MakeProcessPlanner(EchoCommand("oldproto"), options); });
+  // A full set-up timeout here: under load, Python's start-up alone can take a second.
+  const std::string old = ErrorOf([&] { MakeProcessPlanner(EchoCommand("oldproto"), Quick()); });
   EXPECT_NE(old.find("protocol version 99"), std::string::npos) << old;
 }
 
