@@ -7,3 +7,7 @@ target_include_directories(render_test PRIVATE ${CMAKE_SOURCE_DIR}/render/src)
 loopbench_add_test(render_camera_test SOURCES camera_test.cc
   DEPS loopbench::render loopbench::routes LABEL unit)
 add_dependencies(render_camera_test loopbench_towns)
+# Visibility ground truth: instance renders of actors in view, hidden and half hidden.
+loopbench_add_test(render_visibility_test SOURCES visibility_test.cc
+  DEPS loopbench::render loopbench::routes LABEL unit)
+add_dependencies(render_visibility_test loopbench_towns)

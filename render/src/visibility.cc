@@ -1,0 +1,400 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#include "loopbench/render/visibility.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "loopbench/common/error.h"
+
+#include "gl_headers.h"
+#include "scene_geometry.h"
+
+namespace loopbench::render {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+// The cameras' clip planes (camera_renderer.cc), so both renderers rasterise alike.
+constexpr double kNear = 0.25;
+constexpr double kFar = 1000.0;
+
+using Mat4 = std::array<double, 16>;  // row-major
+
+struct View {
+  Point3 eye;
+  Mat4 view_projection{};
+  std::array<std::array<double, 4>, 6> planes{};  // a x + b y + c z + d >= 0 inside
+};
+
+// The camera's view as CameraRenderer builds it (CARLA's vehicle frame, yaw clockwise).
+View MakeView(const EgoState& ego, const CameraSpec& camera) {
+  const double yaw = ego.pose.heading - camera.yaw * kDegree;
+  const double pitch = camera.pitch * kDegree;
+  const double roll = camera.roll * kDegree;
+  const Vec2 at = ego.pose.ToWorld({camera.x, -camera.y});
+  const Point3 f{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
+  const Point3 r0{std::sin(yaw), -std::cos(yaw), 0.0};
+  const Point3 u0{r0.y * f.z - r0.z * f.y, r0.z * f.x - r0.x * f.z, r0.x * f.y - r0.y * f.x};
+  const double cr = std::cos(roll), sr = std::sin(roll);
+  const Point3 r{cr * r0.x + sr * u0.x, cr * r0.y + sr * u0.y, cr * r0.z + sr * u0.z};
+  const Point3 u{cr * u0.x - sr * r0.x, cr * u0.y - sr * r0.y, cr * u0.z - sr * r0.z};
+  View view;
+  view.eye = {at.x, at.y, camera.z};
+  const Point3& e = view.eye;
+  auto dot = [](Point3 a, Point3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  const Mat4 look{r.x,  r.y,  r.z,  -dot(r, e), u.x, u.y, u.z, -dot(u, e),
+                  -f.x, -f.y, -f.z, dot(f, e),  0.0, 0.0, 0.0, 1.0};
+  const double focal = camera.width / (2.0 * std::tan(0.5 * camera.fov * kDegree));
+  Mat4 projection{};
+  projection[0] = 2.0 * focal / camera.width;
+  projection[5] = -2.0 * focal / camera.height;  // top image row first, as the cameras
+  projection[10] = -(kFar + kNear) / (kFar - kNear);
+  projection[11] = -2.0 * kFar * kNear / (kFar - kNear);
+  projection[14] = -1.0;
+  for (int row = 0; row < 4; ++row) {
+    for (int col = 0; col < 4; ++col) {
+      double sum = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        sum += projection[static_cast<std::size_t>(row * 4 + k)] *
+               look[static_cast<std::size_t>(k * 4 + col)];
+      }
+      view.view_projection[static_cast<std::size_t>(row * 4 + col)] = sum;
+    }
+  }
+  const Mat4& m = view.view_projection;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t sign = 0; sign < 2; ++sign) {
+      auto& plane = view.planes[2 * i + sign];
+      for (std::size_t c = 0; c < 4; ++c) {
+        plane[c] = sign == 0 ? m[12 + c] + m[4 * i + c] : m[12 + c] - m[4 * i + c];
+      }
+    }
+  }
+  return view;
+}
+
+bool InView(const View& view, const detail::Bounds& b, double max_distance) {
+  if (b.empty()) return false;
+  for (const auto& plane : view.planes) {
+    const double x = plane[0] >= 0.0 ? b.max[0] : b.min[0];
+    const double y = plane[1] >= 0.0 ? b.max[1] : b.min[1];
+    const double z = plane[2] >= 0.0 ? b.max[2] : b.min[2];
+    if (plane[0] * x + plane[1] * y + plane[2] * z + plane[3] < 0.0) return false;
+  }
+  const double dx = std::max({b.min[0] - view.eye.x, 0.0, view.eye.x - b.max[0]});
+  const double dy = std::max({b.min[1] - view.eye.y, 0.0, view.eye.y - b.max[1]});
+  return dx * dx + dy * dy <= max_distance * max_distance;
+}
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_view_projection;
+void main() { gl_Position = u_view_projection * vec4(a_position, 1.0); }
+)";
+
+// The instance id in red (low byte) and green (high byte); 0 is "not an actor of interest".
+constexpr const char* kFragmentShader = R"(#version 330 core
+uniform vec2 u_id;
+out vec4 frag;
+void main() { frag = vec4(u_id / 255.0, 0.0, 1.0); }
+)";
+
+[[noreturn]] void GlFailure(const std::string& what) {
+  throw std::runtime_error("visibility renderer (OSMesa/llvmpipe): " + what);
+}
+
+GLuint Compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == 0) {
+    char log[2048] = {};
+    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
+    GlFailure(std::string("shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+void SetUpPositions() {
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(sizeof(detail::Vertex)),
+                        reinterpret_cast<const void*>(0));
+}
+
+}  // namespace
+
+struct VisibilityRenderer::Impl {
+  CameraRendererOptions options;
+  OSMesaContext context{nullptr};
+  std::vector<std::uint8_t> default_buffer = std::vector<std::uint8_t>(4 * 16 * 16);
+  GLuint program{0};
+  GLint u_view_projection{-1}, u_id{-1};
+  GLuint static_vao{0}, static_vbo{0}, dynamic_vao{0}, dynamic_vbo{0};
+  GLuint framebuffer{0}, colour_buffer{0}, depth_buffer{0};
+  int fb_width{0}, fb_height{0};
+  detail::StaticScene scene;
+  detail::DynamicScene actors;  // objects[i] is snapshot.actors[i]
+  detail::DynamicScene others;  // props and traffic lights: occluders only
+  std::vector<GLint> firsts;
+  std::vector<GLsizei> counts;
+  std::vector<std::uint8_t> pixels;
+
+  void MakeCurrent() {
+    if (OSMesaGetCurrentContext() == context) return;
+    if (OSMesaMakeCurrent(context, default_buffer.data(), GL_UNSIGNED_BYTE, 16, 16) == GL_FALSE) {
+      GlFailure("OSMesaMakeCurrent failed");
+    }
+  }
+
+  void EnsureFramebuffer(int width, int height) {
+    if (width <= fb_width && height <= fb_height) return;
+    fb_width = std::max(width, fb_width);
+    fb_height = std::max(height, fb_height);
+    if (framebuffer == 0) glGenFramebuffers(1, &framebuffer);
+    if (colour_buffer == 0) glGenRenderbuffers(1, &colour_buffer);
+    if (depth_buffer == 0) glGenRenderbuffers(1, &depth_buffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_buffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, fb_width, fb_height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_buffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, fb_width, fb_height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      GlFailure("the instance framebuffer is incomplete");
+    }
+  }
+
+  void SetId(std::uint32_t id) {
+    glUniform2f(u_id, static_cast<float>(id & 0xffu), static_cast<float>((id >> 8) & 0xffu));
+  }
+
+  void DrawRanges(const View& view, const std::vector<detail::DrawRange>& ranges,
+                  double max_distance) {
+    firsts.clear();
+    counts.clear();
+    for (const detail::DrawRange& range : ranges) {
+      if (!InView(view, range.bounds, max_distance)) continue;
+      firsts.push_back(static_cast<GLint>(range.first));
+      counts.push_back(static_cast<GLsizei>(range.count));
+    }
+    if (firsts.empty()) return;
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(),
+                      static_cast<GLsizei>(firsts.size()));
+  }
+
+  void DrawActor(std::size_t index) {
+    const detail::DrawRange& range = actors.objects[index];
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(range.first), static_cast<GLsizei>(range.count));
+  }
+
+  // Pixels per instance id (1-based index into `slots`) of the image now in the framebuffer.
+  void Count(const CameraSpec& camera, std::vector<std::int64_t>& per_id) {
+    const std::size_t n =
+        static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
+    pixels.resize(4 * n);
+    glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    std::fill(per_id.begin(), per_id.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t id = pixels[4 * i] | (static_cast<std::size_t>(pixels[4 * i + 1]) << 8);
+      if (id > 0 && id < per_id.size()) ++per_id[id];
+    }
+  }
+};
+
+VisibilityRenderer::VisibilityRenderer(const routes::RoadNetwork& network,
+                                       const CameraRendererOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = options;
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
+  m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (m.context == nullptr) {
+    GlFailure("OSMesaCreateContextAttribs could not create an OpenGL 3.3 core context");
+  }
+  m.MakeCurrent();
+  const GLuint vertex = Compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fragment = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  m.program = glCreateProgram();
+  glAttachShader(m.program, vertex);
+  glAttachShader(m.program, fragment);
+  glLinkProgram(m.program);
+  GLint linked = 0;
+  glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
+  if (linked == 0) GlFailure("shader program does not link");
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  m.u_view_projection = glGetUniformLocation(m.program, "u_view_projection");
+  m.u_id = glGetUniformLocation(m.program, "u_id");
+
+  m.scene = detail::BuildStaticScene(network, options.seed);
+  glGenVertexArrays(1, &m.static_vao);
+  glGenBuffers(1, &m.static_vbo);
+  glBindVertexArray(m.static_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.static_vbo);
+  glBufferData(GL_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(m.scene.vertices.size() * sizeof(detail::Vertex)),
+               m.scene.vertices.data(), GL_STATIC_DRAW);
+  SetUpPositions();
+  glGenVertexArrays(1, &m.dynamic_vao);
+  glGenBuffers(1, &m.dynamic_vbo);
+  glBindVertexArray(m.dynamic_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
+  SetUpPositions();
+  glBindVertexArray(0);
+  if (glGetError() != GL_NO_ERROR) GlFailure("setting up the vertex buffers failed");
+}
+
+VisibilityRenderer::~VisibilityRenderer() {
+  if (impl_ == nullptr || impl_->context == nullptr) return;
+  OSMesaDestroyContext(impl_->context);
+}
+
+std::vector<CameraVisibility> VisibilityRenderer::Measure(const SceneSnapshot& snapshot,
+                                                          const std::vector<CameraSpec>& rig,
+                                                          const std::vector<ActorId>& targets) {
+  CheckRig(rig, impl_->options);
+  Impl& m = *impl_;
+  m.MakeCurrent();
+  int width = 0, height = 0;
+  for (const CameraSpec& camera : rig) {
+    width = std::max(width, camera.width);
+    height = std::max(height, camera.height);
+  }
+  m.EnsureFramebuffer(width, height);
+
+  // Actors alone (one range each, in snapshot order), then props and traffic lights; no rain.
+  SceneSnapshot only_actors;
+  only_actors.actors = snapshot.actors;
+  only_actors.frame = snapshot.frame;
+  detail::BuildDynamicScene(only_actors, m.actors);
+  LOOPBENCH_DEMAND(m.actors.objects.size() == snapshot.actors.size());
+  SceneSnapshot rest;
+  rest.stop_lines = snapshot.stop_lines;
+  rest.signals = snapshot.signals;
+  rest.props = snapshot.props;
+  detail::BuildDynamicScene(rest, m.others);
+  const std::size_t others_first = m.actors.vertices.size();
+  for (detail::DrawRange& range : m.others.objects) range.first += others_first;
+  std::vector<detail::Vertex> all = m.actors.vertices;
+  all.insert(all.end(), m.others.vertices.begin(), m.others.vertices.end());
+  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(detail::Vertex)),
+               all.data(), GL_STREAM_DRAW);
+
+  // slot k (1-based) is targets' k-th id found in the snapshot.
+  std::vector<std::size_t> slot_actor;  // snapshot index per slot - 1
+  std::vector<ActorId> slot_id;
+  for (const ActorId id : targets) {
+    for (std::size_t i = 0; i < snapshot.actors.size(); ++i) {
+      if (snapshot.actors[i].id == id) {
+        slot_actor.push_back(i);
+        slot_id.push_back(id);
+        break;
+      }
+    }
+  }
+  LOOPBENCH_DEMAND(slot_actor.size() < 0xffffu);
+  std::vector<std::int64_t> per_id(slot_actor.size() + 1, 0);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, m.framebuffer);
+  glUseProgram(m.program);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_DITHER);
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+
+  std::vector<CameraVisibility> result(rig.size());
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    const CameraSpec& camera = rig[c];
+    CameraVisibility& out = result[c];
+    out.camera = camera.id;
+    out.actors.resize(slot_actor.size());
+    const View view = MakeView(snapshot.ego, camera);
+    float matrix[16];
+    for (int r = 0; r < 4; ++r) {
+      for (int col = 0; col < 4; ++col) {
+        matrix[col * 4 + r] =
+            static_cast<float>(view.view_projection[static_cast<std::size_t>(r * 4 + col)]);
+      }
+    }
+    glUniformMatrix4fv(m.u_view_projection, 1, GL_FALSE, matrix);
+    glViewport(0, 0, camera.width, camera.height);
+    glScissor(0, 0, camera.width, camera.height);
+
+    std::vector<bool> in_view(slot_actor.size(), false);
+    bool any = false;
+    for (std::size_t k = 0; k < slot_actor.size(); ++k) {
+      out.actors[k].id = slot_id[k];
+      in_view[k] =
+          InView(view, m.actors.objects[slot_actor[k]].bounds, m.options.max_view_distance);
+      any = any || in_view[k];
+    }
+    if (!any) continue;
+
+    // Everything: the town, props, lights and actors in the background id, targets in theirs.
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m.SetId(0);
+    glBindVertexArray(m.static_vao);
+    m.DrawRanges(view, m.scene.tiles, m.options.max_view_distance);
+    m.DrawRanges(view, m.scene.detail_tiles, m.options.detail_distance);
+    glBindVertexArray(m.dynamic_vao);
+    m.DrawRanges(view, m.others.objects, m.options.max_view_distance);
+    for (std::size_t i = 0; i < snapshot.actors.size(); ++i) {
+      const auto slot = std::find(slot_actor.begin(), slot_actor.end(), i);
+      if (slot != slot_actor.end()) continue;
+      if (InView(view, m.actors.objects[i].bounds, m.options.max_view_distance)) m.DrawActor(i);
+    }
+    for (std::size_t k = 0; k < slot_actor.size(); ++k) {
+      if (!in_view[k]) continue;
+      m.SetId(static_cast<std::uint32_t>(k + 1));
+      m.DrawActor(slot_actor[k]);
+    }
+    m.Count(camera, per_id);
+    for (std::size_t k = 0; k < slot_actor.size(); ++k) {
+      out.actors[k].visible_pixels = per_id[k + 1];
+    }
+    // Each target alone: its silhouette.
+    for (std::size_t k = 0; k < slot_actor.size(); ++k) {
+      if (!in_view[k]) continue;
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      m.SetId(static_cast<std::uint32_t>(k + 1));
+      m.DrawActor(slot_actor[k]);
+      m.Count(camera, per_id);
+      ActorVisibility& actor = out.actors[k];
+      actor.total_pixels = per_id[k + 1];
+      actor.visible_pixels = std::min(actor.visible_pixels, actor.total_pixels);
+      if (actor.total_pixels > 0) {
+        actor.fraction =
+            static_cast<double>(actor.visible_pixels) / static_cast<double>(actor.total_pixels);
+      }
+    }
+  }
+  if (glGetError() != GL_NO_ERROR) GlFailure("a GL call failed while rendering");
+  return result;
+}
+
+}  // namespace loopbench::render
