@@ -58,30 +58,42 @@ BENCH2DRIVE_RIG = [
 ]
 
 
-class Control:
-    """CARLA's VehicleControl: steer [-1, 1] (positive right), throttle and brake [0, 1]."""
+def _with_debug(message, debug):
+    if debug is not None:
+        message["debug"] = debug
+    return message
 
-    def __init__(self, steer=0.0, throttle=0.0, brake=0.0, hand_brake=False, reverse=False):
+
+class Control:
+    """CARLA's VehicleControl: steer [-1, 1] (positive right), throttle and brake [0, 1].
+    `debug`: optional JSON-able value sent along (the protocol's "debug" field); loopbench
+    records nothing of it."""
+
+    def __init__(self, steer=0.0, throttle=0.0, brake=0.0, hand_brake=False, reverse=False,
+                 debug=None):
         self.steer, self.throttle, self.brake = steer, throttle, brake
         self.hand_brake, self.reverse = hand_brake, reverse
+        self.debug = debug
 
     def to_message(self):
-        return {"type": "control", "steer": float(self.steer), "throttle": float(self.throttle),
-                "brake": float(self.brake), "hand_brake": bool(self.hand_brake),
-                "reverse": bool(self.reverse)}
+        return _with_debug({"type": "control", "steer": float(self.steer),
+                            "throttle": float(self.throttle), "brake": float(self.brake),
+                            "hand_brake": bool(self.hand_brake),
+                            "reverse": bool(self.reverse)}, self.debug)
 
 
 class Trajectory:
     """Ego-frame waypoints (x right, y forward, metres), 0.5 s apart, the first 0.5 s ahead.
     loopbench turns them into a control with Bench2DriveZoo's PID controller."""
 
-    def __init__(self, waypoints, spacing=0.5):
+    def __init__(self, waypoints, spacing=0.5, debug=None):
         self.waypoints = np.asarray(waypoints, dtype=np.float64).reshape(-1, 2)
         self.spacing = spacing
+        self.debug = debug
 
     def to_message(self):
-        return {"type": "trajectory", "waypoints": self.waypoints.tolist(),
-                "spacing": float(self.spacing)}
+        return _with_debug({"type": "trajectory", "waypoints": self.waypoints.tolist(),
+                            "spacing": float(self.spacing)}, self.debug)
 
 
 class Observation:

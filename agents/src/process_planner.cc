@@ -18,12 +18,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "loopbench/agents/sensors.h"
 #include "loopbench/agents/trajectory.h"
 #include "loopbench/common/error.h"
 
@@ -297,6 +299,7 @@ class ImageMemory {
   int fd() const { return fd_.get(); }
   size_t size() const { return size_; }
   std::uint8_t* data() { return data_; }
+  std::byte* bytes() { return reinterpret_cast<std::byte*>(data_); }
 
   void Reserve(size_t bytes) {
     if (bytes <= size_) return;
@@ -320,6 +323,13 @@ class ImageMemory {
   std::uint8_t* data_{nullptr};
   size_t size_{0};
 };
+
+/// Bytes of camera pixels in the shared memory: each image starts 64-byte aligned.
+size_t Aligned(size_t bytes) { return (bytes + 63) / 64 * 64; }
+
+size_t PixelBytes(int width, int height) {
+  return static_cast<size_t>(width) * static_cast<size_t>(height) * 4;
+}
 
 Json PointsToJson(const std::vector<RoutePoint>& points) {
   Json out = Json::array();
@@ -410,6 +420,7 @@ class ProcessPlanner final : public Planner {
 
   VehicleControl Step(const Observation& observation) override {
     ++step_;
+    last_debug_.clear();
     const std::string during =
         "step " + std::to_string(step_) + " (tick " + std::to_string(observation.tick) + ")";
     Json reply;
@@ -421,6 +432,9 @@ class ProcessPlanner final : public Planner {
       reply = ExpectReply(during, options_.step_timeout);
     });
     const std::string& type = reply["type"].get_ref<const std::string&>();
+    if (const auto debug = reply.find("debug"); debug != reply.end()) {
+      last_debug_ = debug->is_string() ? debug->get<std::string>() : debug->dump();
+    }
     try {
       if (type == "control") {
         VehicleControl control;
@@ -457,6 +471,11 @@ class ProcessPlanner final : public Planner {
 
   bool privileged() const override { return privileged_; }
   SensorRequest sensors() const override { return sensors_; }
+  /// Camera i's slot of the shared memory: the renderer reads back into it, so images cross
+  /// with no copy (docs/planner_protocol.md, "Images").
+  std::vector<std::span<std::byte>> ImageBuffers() override { return buffers_; }
+
+  const std::string& last_debug() const { return last_debug_; }
 
  private:
   /// Starts the process and does the hello; throws ProtocolError.
@@ -479,6 +498,29 @@ class ProcessPlanner final : public Planner {
     } catch (const ProtocolError& error) {
       throw ProtocolError(std::string("malformed hello from the agent process: ") + error.what() +
                           "; see " + kProtocolDoc);
+    }
+    LayOutImages();
+  }
+
+  /// One fixed slot per requested camera, in request order, sized now so that the mapping (and
+  /// the spans ImageBuffers lends) stays put. A rig the harness will refuse gets no slots.
+  void LayOutImages() {
+    buffers_.clear();
+    if (sensors_.cameras.empty()) return;
+    try {
+      ValidateSensorRequest(sensors_);
+    } catch (const std::exception&) {
+      return;  // the route ends as "Agent's sensors were invalid" before any step
+    }
+    size_t total = 0;
+    for (const CameraSpec& camera : sensors_.cameras) {
+      total += Aligned(PixelBytes(camera.width, camera.height));
+    }
+    images_.Reserve(total);
+    size_t offset = 0;
+    for (const CameraSpec& camera : sensors_.cameras) {
+      buffers_.emplace_back(images_.bytes() + offset, PixelBytes(camera.width, camera.height));
+      offset += Aligned(PixelBytes(camera.width, camera.height));
     }
   }
 
@@ -595,25 +637,35 @@ class ProcessPlanner final : public Planner {
       sent_route_ = observation.dense_route;
     }
     if (!observation.cameras.empty()) {
-      // Pack the images one after another, each 64-byte aligned.
+      // The images one after another, each 64-byte aligned: the slots of LayOutImages when
+      // they match the request. An image without pixels was rendered into its slot (no copy);
+      // one with pixels (a harness that does not use ImageBuffers) is copied in.
       size_t total = 0;
       for (const CameraImage* image : observation.cameras) {
-        total += (image->bgra.size() + 63) / 64 * 64;
+        total += Aligned(PixelBytes(image->width, image->height));
       }
       images_.Reserve(total);
       Json cameras = Json::array();
       size_t offset = 0;
-      for (const CameraImage* image : observation.cameras) {
-        std::memcpy(images_.data() + offset, image->bgra.data(), image->bgra.size());
+      for (size_t i = 0; i < observation.cameras.size(); ++i) {
+        const CameraImage* image = observation.cameras[i];
+        const size_t bytes = PixelBytes(image->width, image->height);
+        if (image->bgra.empty()) {
+          LOOPBENCH_DEMAND(i < buffers_.size() && buffers_[i].data() == images_.bytes() + offset &&
+                           buffers_[i].size() == bytes);
+        } else {
+          LOOPBENCH_DEMAND(image->bgra.size() == bytes);
+          std::memcpy(images_.data() + offset, image->bgra.data(), bytes);
+        }
         cameras.push_back({{"id", image->id},
                            {"width", image->width},
                            {"height", image->height},
                            {"stride", image->width * 4},
                            {"offset", offset},
-                           {"bytes", image->bgra.size()},
+                           {"bytes", bytes},
                            {"intrinsics", image->intrinsics},
                            {"extrinsics", image->extrinsics}});
-        offset += (image->bgra.size() + 63) / 64 * 64;
+        offset += Aligned(bytes);
       }
       message["cameras"] = std::move(cameras);
       message["shm_size"] = images_.size();
@@ -657,6 +709,8 @@ class ProcessPlanner final : public Planner {
   std::unique_ptr<Child> child_;
   bool privileged_{false};
   SensorRequest sensors_;
+  std::vector<std::span<std::byte>> buffers_;  ///< One slot per requested camera.
+  std::string last_debug_;
   PidController controller_;
   const std::vector<RoutePoint>* sent_plan_{nullptr};
   const DenseRoute* sent_route_{nullptr};
@@ -681,6 +735,11 @@ ProcessPlannerOptions ProcessPlannerOptionsFromEnvironment() {
   options.setup_timeout = EnvSeconds("LOOPBENCH_AGENT_SETUP_TIMEOUT", options.setup_timeout);
   options.step_timeout = EnvSeconds("LOOPBENCH_AGENT_STEP_TIMEOUT", options.step_timeout);
   return options;
+}
+
+std::string ProcessPlannerDebug(const Planner& planner) {
+  const auto* process = dynamic_cast<const ProcessPlanner*>(&planner);
+  return process != nullptr ? process->last_debug() : std::string();
 }
 
 std::unique_ptr<Planner> MakeProcessPlanner(const std::string& command,

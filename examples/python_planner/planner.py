@@ -11,9 +11,10 @@ the plan's polyline and lays 6 waypoints along it, 0.5 s apart at a speed that i
 commands; loopbench turns them into a control with Bench2Drive's PID controller. It ignores
 other road users: a template for your own network, not a good driver.
 
-Options (environment): PLANNER_CAMERAS=1 asks for CAM_FRONT and reports the mean brightness
-of each frame on stderr (shows the shared-memory image path); PLANNER_FAIL=crash|hang|nan|exit
-makes it misbehave on step 20 (used by the isolation tests).
+Options (environment): PLANNER_CAMERAS=1 asks for CAM_FRONT (PLANNER_CAMERA_SIZE=WxH, default
+1600x900) and reports the mean brightness of each frame on stderr and the darkest and
+brightest pixel values in the reply's debug field (shows the shared-memory image path);
+PLANNER_FAIL=crash|hang|nan|exit makes it misbehave on step 20 (used by the isolation tests).
 """
 
 import math
@@ -42,11 +43,16 @@ class RouteFollower(lb.Planner):
 
     def __init__(self):
         self.cameras = os.environ.get("PLANNER_CAMERAS") == "1"
+        self.camera_size = [int(v) for v in
+                            os.environ.get("PLANNER_CAMERA_SIZE", "1600x900").split("x")]
         self.fail = os.environ.get("PLANNER_FAIL", "")
         self.steps = 0
 
     def sensors(self):
-        return [lb.BENCH2DRIVE_RIG[0]] if self.cameras else []
+        if not self.cameras:
+            return []
+        width, height = self.camera_size
+        return [dict(lb.BENCH2DRIVE_RIG[0], width=width, height=height)]
 
     def reset(self, seed):
         self.steps = 0
@@ -63,10 +69,13 @@ class RouteFollower(lb.Planner):
                 return lb.Control(steer=float("nan"), throttle=0.5)
             if self.fail == "exit":
                 os._exit(3)
+        debug = None
         if self.cameras and "CAM_FRONT" in obs.cameras:
             image = obs.cameras["CAM_FRONT"]
+            colour = image[:, :, :3]
             print("tick %d CAM_FRONT %dx%d mean %.1f" % (obs.tick, image.shape[1], image.shape[0],
-                  float(image[::50, ::50, :3].mean())), file=sys.stderr)
+                  float(colour[::50, ::50].mean())), file=sys.stderr)
+            debug = "CAM_FRONT %d %d" % (int(colour.min()), int(colour.max()))
 
         plan = obs.global_plan[:, :2]
         ego_xy = np.array([obs.ego["x"], obs.ego["y"]])
@@ -90,7 +99,7 @@ class RouteFollower(lb.Planner):
         # Keep the points 0.5 s apart even where the plan ends.
         if np.linalg.norm(waypoints[-1] - waypoints[0]) < 0.5:
             waypoints = np.array([[0.0, 0.1 * (i + 1)] for i in range(6)])
-        return lb.Trajectory(waypoints)
+        return lb.Trajectory(waypoints, debug=debug)
 
 
 if __name__ == "__main__":

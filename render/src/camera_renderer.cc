@@ -226,6 +226,8 @@ struct CameraRenderer::Impl {
   std::vector<detail::Vertex> sky;
   std::vector<float> depth_scratch;
   std::vector<std::pair<double, const detail::DrawRange*>> visible;
+  /// Set only during RenderInto: where camera c's colour goes instead of CameraImage::bgra.
+  std::span<const std::span<std::byte>> colour_targets;
   std::vector<GLint> firsts;
   std::vector<GLsizei> counts;
   struct Uniforms {
@@ -340,11 +342,18 @@ struct CameraRenderer::Impl {
         static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
     if (!camera.depth) image.depth.clear();
     if (!camera.semantic) image.semantic.clear();
-    image.bgra.resize(4 * pixels);
+    if (colour_targets.empty()) {
+      image.bgra.resize(4 * pixels);
+    } else {
+      image.bgra.clear();
+    }
   }
 
-  void ReadColour(CameraImage& image) {
-    glReadPixels(0, 0, image.width, image.height, GL_BGRA, GL_UNSIGNED_BYTE, image.bgra.data());
+  // Camera c's colour, into its image or (RenderInto) into colour_targets[c].
+  void ReadColour(CameraImage& image, std::size_t c) {
+    void* out = colour_targets.empty() ? static_cast<void*>(image.bgra.data())
+                                       : static_cast<void*>(colour_targets[c].data());
+    glReadPixels(0, 0, image.width, image.height, GL_BGRA, GL_UNSIGNED_BYTE, out);
   }
 };
 
@@ -490,7 +499,7 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
     glClearColor(light.fog_colour[0], light.fog_colour[1], light.fog_colour[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     m.DrawScene(view, sky_first, true);
-    m.ReadColour(image);
+    m.ReadColour(image, c);
     const std::size_t pixels =
         static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
     if (camera.depth) {
@@ -520,6 +529,24 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
   if (glGetError() != GL_NO_ERROR) GlFailure("a GL call failed while rendering");
 }
 
+void CameraRenderer::RenderInto(const SceneSnapshot& snapshot, const std::vector<CameraSpec>& rig,
+                                std::span<const std::span<std::byte>> bgra,
+                                std::vector<CameraImage>& images) {
+  LOOPBENCH_DEMAND(bgra.size() == rig.size());
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    LOOPBENCH_DEMAND(rig[c].width > 0 && rig[c].height > 0 &&
+                     bgra[c].size() >= static_cast<std::size_t>(rig[c].width) *
+                                           static_cast<std::size_t>(rig[c].height) * 4);
+  }
+  // Render reads back into the targets while they are set; unset them on every way out.
+  struct Unset {
+    Impl& m;
+    ~Unset() { m.colour_targets = {}; }
+  } unset{*impl_};
+  impl_->colour_targets = bgra;
+  Render(snapshot, rig, images);
+}
+
 std::vector<CameraImage> CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig) {
   std::vector<CameraImage> images;
   RenderClearOnly(rig, images);
@@ -547,7 +574,7 @@ void CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig,
     glScissor(0, 0, camera.width, camera.height);
     glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    m.ReadColour(images[c]);
+    m.ReadColour(images[c], c);
   }
 }
 

@@ -40,3 +40,8 @@ loopbench_add_test(agents_integration_test SOURCES ways_in_integration_test.cc
   LABEL integration)
 target_compile_definitions(agents_integration_test PRIVATE ${LOOPBENCH_AGENT_TEST_DEFINITIONS})
 add_dependencies(agents_integration_test loopbench_test_plugin loopbench_example_plugin)
+
+# Camera images to a process planner with no copy (the renderer writes into its shared memory).
+loopbench_add_test(agents_process_images_test SOURCES process_images_test.cc
+  DEPS loopbench::agents loopbench::render loopbench::routes LABEL unit)
+target_compile_definitions(agents_process_images_test PRIVATE ${LOOPBENCH_AGENT_TEST_DEFINITIONS})

@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +29,15 @@ class Planner {
   /// The cameras the planner wants in Observation::cameras (default: none). Asked once per
   /// route, before Reset; IMU, GNSS and speedometer are always given.
   virtual SensorRequest sensors() const { return {}; }
+  /// Memory the planner lends the harness for its cameras' BGRA pixels, so that the renderer
+  /// reads back straight to where the planner reads them (an external process's shared memory)
+  /// and no copy is made. Default: none, and the pixels come in CameraImage::bgra.
+  /// Otherwise one span per camera of sensors(), in that order, each width*height*4 bytes.
+  /// Asked after each Reset; the spans stay valid until the next Reset. When the harness uses
+  /// them, the images in Observation::cameras have an empty `bgra` and camera i's pixels of
+  /// the tick are in span i. The harness writes a tick's pixels only between two Steps, never
+  /// during one, so one buffer per camera suffices; the planner must not write to them.
+  virtual std::vector<std::span<std::byte>> ImageBuffers() { return {}; }
 };
 
 /// Names of the built-in planners, sorted.

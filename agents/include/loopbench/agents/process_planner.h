@@ -25,10 +25,17 @@ ProcessPlannerOptions ProcessPlannerOptionsFromEnvironment();
 
 /// Starts `command` with /bin/sh -c, does the protocol's hello handshake and returns the
 /// planner speaking to it. The process gets the protocol socket as fd 3 and the image shared
-/// memory as fd 4 (LOOPBENCH_AGENT_FD, LOOPBENCH_SHM_FD); its stdout goes to our stderr.
+/// memory as fd 4 (LOOPBENCH_AGENT_FD, LOOPBENCH_SHM_FD); its stdout goes to our stderr. The
+/// planner's ImageBuffers() are its slots of that memory, so a harness that renders into them
+/// hands images over with no copy; images that come with pixels are copied in.
 /// @throws InputError when the command does not start, exits, is silent past the set-up
 /// timeout or answers with something that is not the protocol.
 std::unique_ptr<Planner> MakeProcessPlanner(const std::string& command,
                                             const ProcessPlannerOptions& options = {});
+
+/// The `debug` field of the last step reply of a planner MakeProcessPlanner made (a string as
+/// sent, other JSON as text; "" when the reply had none, or `planner` is not such a planner).
+/// loopbench records nothing of it: it is for tests and for looking inside a planner.
+std::string ProcessPlannerDebug(const Planner& planner);
 
 }  // namespace loopbench::agents

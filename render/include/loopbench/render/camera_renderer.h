@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "loopbench/common/camera.h"
@@ -142,6 +143,12 @@ class CameraRenderer {
   /// As above, into `images`, reusing their buffers (no allocation when the rig is unchanged).
   void Render(const SceneSnapshot& snapshot, const std::vector<CameraSpec>& rig,
               std::vector<CameraImage>& images);
+  /// As above, but camera c's BGRA pixels are read back straight into `bgra[c]` (one span per
+  /// camera, at least width*height*4 bytes each; e.g. a planner's shared memory) instead of
+  /// into images[c].bgra, which is left empty: no copy. Ids, sizes, K, extrinsics, depth and
+  /// semantic as above. @throws InputError as Render.
+  void RenderInto(const SceneSnapshot& snapshot, const std::vector<CameraSpec>& rig,
+                  std::span<const std::span<std::byte>> bgra, std::vector<CameraImage>& images);
 
   /// The floor for speed comparisons: clears each camera's viewport and reads it back exactly
   /// as Render does, drawing nothing.
