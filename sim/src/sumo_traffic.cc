@@ -52,8 +52,13 @@ Vec2 FrontOf(const Pose2& centre, double length) {
 
 bool AllowsPassenger(const std::string& lane_id) {
   const std::vector<std::string> allowed = libsumo::Lane::getAllowed(lane_id);
-  // An empty list means every class is allowed.
-  return allowed.empty() || std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
+  // An empty list means every class is allowed, or none (disallow="all", as on the shoulders
+  // of imported CARLA towns): only the disallowed list tells the two apart.
+  if (allowed.empty()) {
+    const std::vector<std::string> disallowed = libsumo::Lane::getDisallowed(lane_id);
+    return std::find(disallowed.begin(), disallowed.end(), "passenger") == disallowed.end();
+  }
+  return std::find(allowed.begin(), allowed.end(), "passenger") != allowed.end();
 }
 
 std::string LaneOf(const std::string& edge, int index) {
@@ -79,7 +84,9 @@ double MinDistanceToShape(const libsumo::TraCIPositionVector& shape, Vec2 point)
 SumoTraffic::SumoTraffic(const SumoTrafficParams& params, std::function<ActorId()> allocate_id)
     : allocate_id_(std::move(allocate_id)),
       random_(MixSeed(params.seed, std::string_view("sim.background"))),
-      background_target_(std::max(0, params.background_vehicles)) {
+      background_target_(params.density ? 0 : std::max(0, params.background_vehicles)),
+      density_on_(params.density),
+      pedestrian_target_(std::max(0, params.pedestrians)) {
   if (g_sumo_in_use) {
     throw std::runtime_error("a World already exists in this process (libsumo allows one)");
   }
@@ -87,28 +94,32 @@ SumoTraffic::SumoTraffic(const SumoTrafficParams& params, std::function<ActorId(
   // SUMO finds its data (schemas, type maps) through SUMO_HOME.
   setenv("SUMO_HOME", "/usr/share/sumo", /*overwrite=*/0);
   const std::string step = std::to_string(kTickSeconds);
+  std::vector<std::string> options{"sumo",
+                                   "--net-file",
+                                   params.net_file.string(),
+                                   "--step-length",
+                                   step,
+                                   "--default.action-step-length",
+                                   step,
+                                   "--seed",
+                                   std::to_string(params.seed % 2147483647u),
+                                   "--no-step-log",
+                                   "true",
+                                   "--no-warnings",
+                                   "true",
+                                   "--duration-log.disable",
+                                   "true",
+                                   "--collision.action",
+                                   "none",
+                                   "--time-to-teleport",
+                                   "-1",
+                                   "--xml-validation",
+                                   "never"};
+  // The density mode spawns several cars on one edge at once: one refused must not hold up
+  // the others.
+  if (density_on_) options.insert(options.end(), {"--eager-insert", "true"});
   try {
-    libsumo::Simulation::start({"sumo",
-                                "--net-file",
-                                params.net_file.string(),
-                                "--step-length",
-                                step,
-                                "--default.action-step-length",
-                                step,
-                                "--seed",
-                                std::to_string(params.seed % 2147483647u),
-                                "--no-step-log",
-                                "true",
-                                "--no-warnings",
-                                "true",
-                                "--duration-log.disable",
-                                "true",
-                                "--collision.action",
-                                "none",
-                                "--time-to-teleport",
-                                "-1",
-                                "--xml-validation",
-                                "never"});
+    libsumo::Simulation::start(options);
   } catch (const std::exception& error) {
     g_sumo_in_use = false;
     RethrowAsRuntimeError(error);
@@ -134,6 +145,8 @@ SumoTraffic::SumoTraffic(const SumoTrafficParams& params, std::function<ActorId(
 
     AddEgo(params);
     SpawnBackground();
+    if (density_on_) StartDensity();
+    if (pedestrian_target_ > 0) StartPedestrians();
   } catch (const std::exception& error) {
     libsumo::Simulation::close();
     g_sumo_in_use = false;
@@ -363,6 +376,9 @@ void SumoTraffic::Step() {
     ReadActors();
     RemoveFromClosedLanes();
     if (spawning_) SpawnBackground();
+    if (density_on_) StepDensity();
+    if (pedestrian_target_ > 0) StepPedestrians();
+    ++step_count_;
   } catch (const libsumo::TraCIException& error) {
     RethrowAsRuntimeError(error);
   } catch (const libsumo::FatalTraCIError& error) {
@@ -426,6 +442,8 @@ void SumoTraffic::ReadActors() {
       view.width = driven.width;
       view.background = true;
       actors_.push_back(view);
+      driven.position = view.pose.position;
+      if (density_on_ && driven.role != Role::kRandom) TrackDensity(driven, speed);
     }
     ++it;
   }
@@ -492,6 +510,7 @@ void SumoTraffic::HoldSpeed(ActorId id, bool hold) {
   try {
     // setSpeed holds until -1 hands the vehicle back to its car-following model.
     libsumo::Vehicle::setSpeed(it->second.sumo_id, hold ? 0.0 : -1.0);
+    it->second.set_speed = -2.0;  // the density mode sets its speed afresh
   } catch (const libsumo::TraCIException& error) {
     RethrowAsRuntimeError(error);
   }

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -28,6 +29,10 @@ struct SumoTrafficParams {
   double ego_length{4.89};        ///< m.
   double ego_width{2.12};         ///< m.
   std::vector<Vec2> ego_route;    ///< Optional planned path of the ego, in driving order.
+  /// Bench2Drive's BackgroundActivity density near the ego (background_activity.cc) instead
+  /// of background_vehicles on random routes.
+  bool density{false};
+  int pedestrians{0};  ///< SUMO persons kept walking the sidewalks near the ego.
 };
 
 /// The libsumo bridge: SUMO in process, in lockstep with the World. The only file that knows
@@ -70,6 +75,19 @@ class SumoTraffic {
   void CloseLane(const std::string& lane_id, bool closed);
   /// Whether the background traffic is topped up to its target.
   void SetSpawning(bool on) { spawning_ = on; }
+  /// Density mode: no ego-lane car is (re)spawned nearer than `space` m ahead of the ego's
+  /// front bumper as it stands now (LeaveSpaceInFront).
+  void LeaveSpaceAhead(double space);
+  /// Density mode: no car is spawned within `radius` m of `centre` (clear_junction); with
+  /// `entries_only`, only the junction-entry sources there stop (stop_entries) until undone.
+  void BlockSpawns(Vec2 centre, double radius, bool entries_only, bool blocked);
+  /// Whether the density mode's opposite-lane sources run (ChangeOppositeBehavior(active)).
+  void SetOppositeSources(bool on) { opposite_on_ = on; }
+
+  /// The role of a SUMO-driven vehicle in the density mode (for tests and benchmarks).
+  enum class Role { kRandom, kFree, kRoad, kOpposite, kJunction };
+  /// Role of `id`, kRandom when unknown or not in the density mode.
+  Role RoleOf(ActorId id) const;
 
   /// The traffic lights' ids, sorted.
   std::vector<std::string> SignalIds() const;
@@ -102,6 +120,52 @@ class SumoTraffic {
     double length{0.0};
     double width{0.0};
     bool seen{false};  ///< On the network at least once (sizes read).
+    // Density mode only.
+    Role role{Role::kRandom};
+    int source{-1};          ///< Junction-entry source index (kJunction).
+    std::string lane{};      ///< SUMO lane now (may be internal).
+    int lane_index{0};       ///< Index of the last normal lane.
+    double lane_pos{0.0};    ///< m, front bumper along `lane`.
+    double s{0.0};           ///< m along the ego's road chain, front bumper (kRoad).
+    bool on_chain{false};    ///< `s` is known.
+    double set_speed{-2.0};  ///< Last speed given to SUMO, m/s (-2: none).
+    std::int64_t spawn_step{0};
+    Vec2 position{};  ///< Box centre after the last Step.
+  };
+  struct EntrySource {
+    std::string edge;
+    int lane_index{0};
+    double pos{0.0};  ///< m along the lane.
+    Pose2 spot;       ///< There, heading along the lane.
+    bool active{false};
+    ActorId last;
+  };
+  struct Zone {
+    Vec2 centre;
+    double radius{0.0};
+    bool entries_only{false};
+  };
+  /// The density mode's state: the ego's road as a chain of SUMO edges and its sources.
+  struct Density {
+    std::vector<std::string> chain;                  // normal edges in driving order
+    std::vector<double> chain_start;                 // m of chain coordinate where each begins
+    std::map<std::string, int> chain_index;          // first index of each edge
+    std::map<std::string, std::string> opposite;     // edge -> opposite edge
+    std::map<std::string, std::string> junction_of;  // edge -> junction at its end
+    std::map<std::string, std::vector<std::string>> incoming;  // junction -> normal edges
+    std::map<std::string, double> lane_speed;                  // lane -> speed limit, m/s
+    std::string ego_edge;                                      // last normal edge of the ego
+    std::string ego_lane;                                      // last normal lane of the ego
+    double ego_s{0.0};                                         // m along the chain, front bumper
+    double ego_lane_pos{0.0};                                  // m along ego_lane
+    bool ego_on_chain{false};
+    bool ego_internal{false};  // the ego is inside a junction
+    double ego_speed{0.0};
+    std::string junction;  // the junction whose entries are active, or empty
+    std::vector<EntrySource> entries;
+    double front_floor{-INFINITY};  // chain m: no ego-lane spawn ahead of the ego below it
+    std::vector<Zone> zones;
+    bool initialised{false};
   };
 
   void AddEgo(const SumoTrafficParams& params);
@@ -112,6 +176,25 @@ class SumoTraffic {
   void ReadActors();
   void RemoveFromClosedLanes();
   std::vector<std::string> EdgesAlong(const std::vector<Vec2>& points) const;
+  // Density mode and pedestrians (background_activity.cc).
+  void StartDensity();
+  void TrackDensity(Driven& driven, double speed);
+  void TrackEgoOnChain();
+  void SetChain(std::vector<std::string> chain);
+  void StepDensity();
+  void DensityRemovals();
+  void DensityRoad();
+  void DensityOpposite();
+  void DensityJunction();
+  void DensitySpeeds();
+  bool ChainToLane(double s, int lane_index, std::string* edge, double* pos) const;
+  bool SpawnClear(const Pose2& spot, bool entry) const;
+  Pose2 LanePose(const std::string& edge, int lane_index, double pos) const;
+  ActorId SpawnDensityCar(const std::string& edge, int lane_index, double pos, Role role,
+                          std::vector<std::string> route);
+  double EgoTargetSpeed();
+  void StartPedestrians();
+  void StepPedestrians();
 
   std::function<ActorId()> allocate_id_;
   RandomStream random_;
@@ -130,6 +213,15 @@ class SumoTraffic {
   std::map<std::string, std::string> held_signals_;  // tls id -> its program before
 
   std::vector<ActorView> actors_;
+
+  bool density_on_{false};
+  bool opposite_on_{true};
+  Density density_;
+  std::int64_t step_count_{0};
+  int pedestrian_target_{0};
+  std::vector<std::string> sidewalk_edges_;  // sorted
+  std::map<std::string, Vec2> sidewalk_middle_;
+  std::set<std::string> our_persons_;  // persons we added
 };
 
 }  // namespace loopbench::sim

@@ -21,6 +21,20 @@ namespace {
 constexpr double kRoadHookRange = 100.0;   // m
 constexpr double kSameDirection = 0.7854;  // rad (45 degrees)
 constexpr double kEgoLaneHalfWidth = 1.6;  // m
+// RouteScenario's parked cars (scenario-catalogue.md 1.4).
+constexpr double kParkedRouteRange = 100.0;  // m from the route a slot is used
+constexpr double kParkedSpawnRange = 450.0;  // m from the ego it is filled
+constexpr double kParkedScenarioGap = 10.0;  // m from a scenario actor it is left empty
+constexpr Tick kParkedUpdateTicks = 20;      // how often slots are looked at (1 s)
+
+double DistanceToPolyline(const std::vector<Vec2>& line, Vec2 point) {
+  if (line.size() == 1) return Distance(line.front(), point);
+  double best = INFINITY;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    best = std::min(best, Distance(point, ProjectOntoSegment(point, line[i], line[i + 1]).point));
+  }
+  return best;
+}
 
 std::array<Vec2, 4> Corners(const Pose2& pose, double length, double width) {
   const double l = 0.5 * length;
@@ -60,8 +74,24 @@ struct World::Impl final : ControllerContext {
         contacts(params.ego_start.position),
         traffic(SumoTrafficParams{params.net_file, params.seed, params.background_vehicles,
                                   params.background_radius, params.ego_start, params.ego.length,
-                                  params.ego.width, params.ego_route},
-                [this] { return ActorId{next_actor_id++}; }) {}
+                                  params.ego.width, params.ego_route,
+                                  params.background_mode == BackgroundMode::kBench2Drive,
+                                  params.background_pedestrians},
+                [this] { return ActorId{next_actor_id++}; }) {
+    for (const Pose2& slot : params.parking_slots) {
+      const bool near_route =
+          params.ego_route.empty() ||
+          DistanceToPolyline(params.ego_route, slot.position) <= kParkedRouteRange;
+      slots.push_back(Slot{slot, near_route ? SlotState::kWaiting : SlotState::kUnused, ActorId{}});
+    }
+  }
+
+  enum class SlotState { kUnused, kWaiting, kFilled };
+  struct Slot {
+    Pose2 pose;
+    SlotState state{SlotState::kUnused};
+    ActorId parked;
+  };
 
   /// A scripted actor: its body pose and size, and the view (footprint with an open door).
   struct Scripted {
@@ -85,13 +115,59 @@ struct World::Impl final : ControllerContext {
   std::vector<std::unique_ptr<Controller>> controllers;  // in the order added
   std::uint64_t controllers_added{0};
   std::vector<ActorView> snapshot;  // what controllers see this tick
+  std::vector<Slot> slots;          // parking slots, as given
+  std::map<ActorId, ActorView> parked;
+
+  /// Fills the parking slots the ego has come near (once each; parked cars never move).
+  void FillSlots() {
+    const EgoState& e = ego_model.state();
+    bool changed = false;
+    for (Slot& slot : slots) {
+      if (slot.state != SlotState::kWaiting ||
+          Distance(slot.pose.position, e.pose.position) > kParkedSpawnRange)
+        continue;
+      ActorSpec spec = ActorSpec::Of(ActorSubtype::kParkedCar, slot.pose, "parked");
+      bool blocked = BoxesOverlap(spec.pose, spec.length, spec.width, e.pose, e.length, e.width);
+      for (const auto& [id, record] : scripted) {
+        blocked = blocked ||
+                  Distance(record.view.pose.position, slot.pose.position) <= kParkedScenarioGap;
+      }
+      if (blocked) continue;  // tried again later
+      ActorView view;
+      view.id = ActorId{next_actor_id++};
+      view.kind = spec.kind;
+      view.subtype = spec.subtype;
+      view.pose = spec.pose;
+      view.length = spec.length;
+      view.width = spec.width;
+      view.height = spec.height;
+      view.background = true;
+      parked[view.id] = view;
+      slot.parked = view.id;
+      slot.state = SlotState::kFilled;
+      changed = true;
+    }
+    if (changed) RebuildActors();
+  }
+
+  /// A scenario actor at `point` takes the parking slots within 10 m (RouteScenario skips them).
+  void VacateSlotsNear(Vec2 point) {
+    for (Slot& slot : slots) {
+      if (slot.state == SlotState::kUnused ||
+          Distance(slot.pose.position, point) > kParkedScenarioGap)
+        continue;
+      if (slot.state == SlotState::kFilled) parked.erase(slot.parked);
+      slot.state = SlotState::kUnused;
+    }
+  }
 
   void RebuildActors() {
     actor_views.clear();
     const std::vector<ActorView>& driven = traffic.actors();
-    actor_views.reserve(driven.size() + scripted.size());
+    actor_views.reserve(driven.size() + scripted.size() + parked.size());
     actor_views.insert(actor_views.end(), driven.begin(), driven.end());
     for (const auto& [id, record] : scripted) actor_views.push_back(record.view);
+    for (const auto& [id, view] : parked) actor_views.push_back(view);
     std::sort(actor_views.begin(), actor_views.end(),
               [](const ActorView& a, const ActorView& b) { return a.id < b.id; });
   }
@@ -213,10 +289,12 @@ ActorId World::AddScriptedActor(const ScriptedActorSpec& spec) {
   full.length = spec.length;
   full.width = spec.width;
   // The old entry point checks nothing: its callers place actors where they please.
+  impl_->VacateSlotsNear(spec.pose.position);
   return impl_->Add(full);
 }
 
 ActorId World::AddActor(const ActorSpec& spec) {
+  impl_->VacateSlotsNear(spec.pose.position);
   const std::string refusal = impl_->Refusal(spec);
   if (!refusal.empty()) {
     throw InputError(impl_->net_file, "actor '" + spec.name + "'", refusal);
@@ -327,6 +405,7 @@ void World::LeaveSpaceInFront(double space) {
     }
   }
   for (const ActorId id : doomed) impl_->traffic.RemoveDriven(id);
+  impl_->traffic.LeaveSpaceAhead(space);
   impl_->RebuildActors();
 }
 
@@ -357,6 +436,7 @@ void World::ClearBackground(Vec2 centre, double radius) {
     }
   }
   for (const ActorId id : doomed) impl_->traffic.RemoveDriven(id);
+  impl_->traffic.BlockSpawns(centre, radius, /*entries_only=*/false, /*blocked=*/true);
   impl_->RebuildActors();
 }
 
@@ -370,9 +450,12 @@ void World::FreezeEntries(Vec2 centre, double radius, bool frozen) {
     if (!ego_road) chosen.push_back(actor.id);
   }
   for (const ActorId id : chosen) impl_->traffic.HoldSpeed(id, frozen);
+  impl_->traffic.BlockSpawns(centre, radius, /*entries_only=*/true, frozen);
 }
 
 void World::SetBackgroundSpawning(bool on) { impl_->traffic.SetSpawning(on); }
+
+void World::SetOppositeBackground(bool on) { impl_->traffic.SetOppositeSources(on); }
 
 void World::Step(const VehicleControl& control) {
   Impl& impl = *impl_;
@@ -393,6 +476,7 @@ void World::Step(const VehicleControl& control) {
                                  Dot(record.view.velocity, record.body_pose.Forward()));
   }
   impl.traffic.Step();
+  if (!impl.slots.empty() && impl.tick_now % kParkedUpdateTicks == 1) impl.FillSlots();
   impl.RebuildActors();
 
   // Contacts of the ego with everyone, at the poses of the end of this tick.

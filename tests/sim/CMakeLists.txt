@@ -23,6 +23,7 @@ sim_test_net(straight NODES straight EDGES straight)
 sim_test_net(single_lane NODES straight EDGES single_lane)
 sim_test_net(junction NODES junction EDGES junction)
 sim_test_net(tls NODES junction EDGES junction OPTIONS --tls.set centre)
+sim_test_net(sidewalks NODES junction EDGES junction_sidewalks OPTIONS --crossings.guess true)
 add_custom_target(sim_test_nets DEPENDS ${SIM_TEST_NETS})
 
 # Unit tests: ego model and Box2D contacts (no SUMO).
@@ -34,7 +35,7 @@ target_include_directories(sim_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
 
 # Integration tests: the World with real libsumo on the fixture nets.
 loopbench_add_test(sim_world_test
-  SOURCES world_test.cc actors_test.cc
+  SOURCES world_test.cc actors_test.cc background_test.cc
   DEPS loopbench::sim
   LABEL integration)
 target_compile_definitions(sim_world_test PRIVATE SIM_TEST_NET_DIR="${SIM_TEST_NET_DIR}")

@@ -17,6 +17,22 @@
 
 namespace loopbench::sim {
 
+/// How the SUMO background traffic is kept.
+enum class BackgroundMode {
+  /// `background_vehicles` cars on seeded random routes anywhere on the net (or near the ego
+  /// start), topped up as they arrive. The default.
+  kRandom,
+  /// Bench2Drive's BackgroundActivity near the ego (scenario-catalogue.md 1.4): 2 cars ahead
+  /// and 2 behind in each lane of the ego's road (spawned 15 m apart; ahead they slow from
+  /// r_min = 30 m + 1.7 s * v_ego to a stop at r_max = 45 m + 1.7 s * v_ego, behind they go up
+  /// to 200 % to catch up), opposite-lane sources 80 m ahead (a car whenever the last is 40 m
+  /// away, removed 80 m behind), junction-entry sources 40 m up each other entry when the ego
+  /// comes within 30 m + 1.5 s * v_ego of a junction (80 % active, every 15 m, at most 6 cars).
+  /// `background_vehicles` is ignored. Needs `ego_route` for the ego's road (without it, the
+  /// edge the ego is on).
+  kBench2Drive,
+};
+
 /// Everything a World needs to start; fixed for its lifetime.
 struct WorldParams {
   std::filesystem::path net_file;  ///< SUMO .net.xml; the world frame is its frame.
@@ -29,6 +45,15 @@ struct WorldParams {
   /// Optional: the ego's planned path (e.g. the dense route's positions). SUMO then knows the
   /// links the ego will take, and traffic on minor roads yields to it at junctions.
   std::vector<Vec2> ego_route;
+  BackgroundMode background_mode{BackgroundMode::kRandom};
+  /// Parking slots (centre, heading along the lane; e.g. routes::RoadNetwork::ParkingSlots).
+  /// RouteScenario's parked cars: a static kParkedCar in each slot within 100 m of
+  /// `ego_route` (every slot without one), spawned once the ego is within 450 m; a scripted
+  /// actor added within 10 m of a slot takes its place. Empty: no parked cars.
+  std::vector<Pose2> parking_slots;
+  /// SUMO persons kept walking the sidewalks and crossings within about 120 m of the ego (on
+  /// nets with sidewalks), seeded; read back as kPedestrian actors. 0: none.
+  int background_pedestrians{0};
 };
 
 /// A scripted actor the scenario drives pose by pose (it is mirrored into SUMO each tick).
@@ -116,8 +141,11 @@ class World {
   /// HandleJunctionScenario(stop_entries): holds (or releases) the background vehicles within
   /// `radius` m of `centre` that are not on the ego's road at speed 0.
   void FreezeEntries(Vec2 centre, double radius, bool frozen);
-  /// SwitchRouteSources: stops (or restarts) topping the background traffic up.
+  /// SwitchRouteSources: stops (or restarts) topping the background traffic up (in the
+  /// kBench2Drive mode: the road and junction-entry sources).
   void SetBackgroundSpawning(bool on);
+  /// ChangeOppositeBehavior(active): switches the kBench2Drive mode's opposite-lane sources.
+  void SetOppositeBackground(bool on);
 
   /// One tick: applies `control` to the ego, steps the controllers, mirrors ego and scripted
   /// actors into SUMO, steps SUMO by one tick, then collects the contacts that began.
