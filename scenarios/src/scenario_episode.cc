@@ -29,6 +29,8 @@ constexpr double kDegrees = std::numbers::pi / 180.0;
 constexpr double kTriggerDistance = 2.0;
 /// Flow cars are deleted this close to their sink (ActorFlow sink_dist).
 constexpr double kSinkDistance = 2.0;
+/// m kept free around a flow's source before its next car appears.
+constexpr double kFlowSpawnClearance = 0.5;
 /// A yield failure and a scenario timeout each multiply the score by this (Bench2Drive 2.0).
 constexpr double kScenarioPenalty = 0.7;
 
@@ -70,6 +72,10 @@ struct Motion {
   double lateral_s1{0.0};
   enum class Speed { kConstant, kEgoPlus, kSync } mode{Speed::kConstant};
   double speed{0.0};
+  /// m/s^2 from the speed it had when the motion started up to `speed` (0: at once, as
+  /// ConstantVelocityAgent); a vehicle that starts from standstill under CARLA's physics.
+  double accel{0.0};
+  double current_speed{0.0};
   double detection{10.0};
   bool brake_for_ego{false};
   Vec2 actor_target;
@@ -782,6 +788,8 @@ struct ScenarioEpisode::Impl {
         motion.lateral_s0 = 0.0;
         motion.lateral_s1 = 8.0;
         motion.speed = Arg(b, "speed", 0.0);
+        motion.accel = Arg(b, "accel", 0.0);
+        motion.current_speed = Norm(actor.state.velocity);
         motion.end_time = Arg(b, "duration", kInf);
         motion.brake_for_ego = Flag(b, "brake_for_ego", false);
         break;
@@ -805,6 +813,8 @@ struct ScenarioEpisode::Impl {
         motion.lateral_s0 = same;
         motion.lateral_s1 = same + change;
         motion.end_s = same + change + other;
+        motion.accel = Arg(b, "accel", 0.0);
+        motion.current_speed = own;
         motion.then_speed = Arg(b, "then_speed", -1.0);
         motion.then_distance = Arg(b, "then_distance", 0.0);
         break;
@@ -865,8 +875,9 @@ struct ScenarioEpisode::Impl {
            s -= f.random.Uniform(f.gap_min, f.gap_max + 1e-9)) {
         positions.push_back(s);
       }
-      for (auto it = positions.rbegin(); it != positions.rend(); ++it)
-        SpawnFlowActor(flow_index, *it);
+      // Sink end first, so that the last one spawned, which the source's gap is measured
+      // from, is the one nearest the source.
+      for (const double s : positions) SpawnFlowActor(flow_index, s);
     }
   }
 
@@ -902,12 +913,32 @@ struct ScenarioEpisode::Impl {
     actors[static_cast<size_t>(index)].state.moving = true;
   }
 
+  /// Whether the next car of `flow` fits at its source now. A car stopped there (queued behind
+  /// the ego or another car) holds the next one back, as Bench2Drive's ActorFlow spawns only
+  /// when its source is clear, instead of the spawn being refused mid-run.
+  bool SourceFree(const Flow& flow) const {
+    const Footprint footprint = DefaultFootprint(flow.kind == "bicycle" ? "bicycle" : "car");
+    const Pose2 centre = flow.path.At(0.0);
+    const Pose2 source{centre.ToWorld({0.0, -flow.lateral}), centre.heading};
+    const double length = footprint.length + 2.0 * kFlowSpawnClearance;
+    const double width = footprint.width + 2.0 * kFlowSpawnClearance;
+    if (BoxesOverlap(source, length, width, ego.pose, ego.length, ego.width)) return false;
+    for (const ActorRuntime& actor : actors) {
+      if (!actor.state.visible || actor.state.removed || actor.marker) continue;
+      if (BoxesOverlap(source, length, width, actor.state.pose, actor.state.length,
+                       actor.state.width)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
   void TickFlows() {
     for (size_t f = 0; f < flows.size(); ++f) {
       Flow& flow = flows[f];
       const bool clear = flow.last < 0 || actors[static_cast<size_t>(flow.last)].state.removed ||
                          actors[static_cast<size_t>(flow.last)].motion.s > flow.next_gap;
-      if (clear) {
+      if (clear && SourceFree(flow)) {
         SpawnFlowActor(static_cast<int>(f), 0.0);
         flow.next_gap = flow.random.Uniform(flow.gap_min, flow.gap_max + 1e-9);
       }
@@ -1212,6 +1243,10 @@ struct ScenarioEpisode::Impl {
       Motion& m = actor.motion;
       if (!m.active || m.done || !actor.state.visible) continue;
       double speed = m.speed;
+      if (m.accel > 0.0 && m.mode == Motion::Speed::kConstant) {
+        m.current_speed = std::min(m.speed, m.current_speed + m.accel * kTickSeconds);
+        speed = m.current_speed;
+      }
       if (m.mode == Motion::Speed::kEgoPlus) speed = ego.speed() + m.speed;
       if (m.mode == Motion::Speed::kSync) {
         const double ego_speed = ego.speed();

@@ -146,12 +146,15 @@ def generate():
         start = (start[0] + h[0] * shift, start[1])
         return town, straight(start, heading, min(length, avail), offsets[0]), heading
 
-    def signalised(i, t, lane):
+    def signalised(i, t, lane, short=False):
+        """`short`: the stop line about 20 m from the route start, as Bench2Drive's Vanilla
+        routes (49-62 m, T at 4 m), so that a car starting there meets the light T switched."""
         town, centre, arms, offsets = SIGNALISED[i % len(SIGNALISED)]
         heading = arms[(i // len(SIGNALISED) + i) % len(arms)]
         big = town == "town08_dos_wide"
         off = offsets[0] if lane == "right" else offsets[1]
-        return town, junction_route(centre, heading, t, off, off, 60 if big else 45, 45 if big else 35), \
+        before = (38 if big else 30) if short else (60 if big else 45)
+        return town, junction_route(centre, heading, t, off, off, before, 45 if big else 35), \
             "%s turn at the signalised junction (%g, %g) of %s, approaching %s" % (
                 {"L": "left", "R": "right", "S": "straight"}[t], centre[0], centre[1], town, heading)
 
@@ -277,7 +280,7 @@ def generate():
         w.write("VehicleTurningRoutePedestrian", i + 1, town, pts, 6, {"side": "right" if "LLRLL"[i] == "L" else "left"}, note)
         town, pts, note = signalised(i + 3, "LLLRR"[i], "left" if "LLLRR"[i] == "L" else "right")
         w.write("VanillaSignalizedTurnEncounterGreenLight", i + 1, town, pts, 4, {}, note)
-        town, pts, note = signalised(i + 4, "LRRLR"[i], "left" if "LRRLR"[i] == "L" else "right")
+        town, pts, note = signalised(i + 4, "LRRLR"[i], "left" if "LRRLR"[i] == "L" else "right", short=True)
         w.write("VanillaSignalizedTurnEncounterRedLight", i + 1, town, pts, 4, {}, note)
         town, pts, note = t_junction(i, "R")
         w.write("VanillaNonSignalizedTurn", i + 1, town, pts, 4, {}, note)

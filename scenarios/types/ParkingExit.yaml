@@ -28,7 +28,8 @@ background:
 behaviour:
   parallel:
     - sequence:
-        - drive: {actor: passing, speed: 8, distance: 50}
+        # On autopilot from standstill beside the ego (2.5 m/s^2): pulling straight out hits it.
+        - drive: {actor: passing, speed: 8, distance: 50, accel: 2.5}
         - remove: passing
     - wait: {ego_drove: $front_vehicle_distance + 15}
 timeout: 240

@@ -25,7 +25,9 @@ behaviour:
               - ego_near: {point: beside_adversary, distance: 15}
         - background: {change_road_behavior: {extra_space: 30}}
         - background: {remove_road_lane: $direction}
-        - cut_in: {actor: adversary, direction: left, speed_ego_percent: 100, same_lane_time: 0, change_time: 2, other_lane_time: 2, then_speed: 16.7, then_distance: 70}
+        # From standstill: CARLA's lane change path clamps to 0.1 m (here the 3 m minimum), and
+        # the car gathers speed under physics (2.5 m/s^2) while the ego closes in.
+        - cut_in: {actor: adversary, direction: left, speed_ego_percent: 100, same_lane_time: 0, change_time: 0, other_lane_time: 2, then_speed: 16.7, then_distance: 70, accel: 2.5}
     - sequence:
         - wait: {ego_near: {point: beside_adversary, distance: 15}}
         - wait: {time: 30}

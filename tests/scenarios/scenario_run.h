@@ -89,6 +89,7 @@ class ScenarioRun {
   ScenarioEpisode& episode() { return *episode_; }
   const routes::RoadNetwork& network() const { return *network_; }
   const EgoState& ego() const { return ego_; }
+  const DenseRoute& route() const { return route_; }
   double s() const { return s_; }
 
   RecordingWorld world;

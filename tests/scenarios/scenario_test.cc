@@ -301,6 +301,127 @@ TEST(ScenarioEngine, ParkingExitStartsTheEgoInAParkingSlotBetweenTwoParkedCars) 
   EXPECT_GT(front_local.x - 4.5 / 2 - 4.89 / 2, 1.0);
 }
 
+/// Whether two near-parallel boxes overlap (footprints along their headings).
+bool Overlap(const Pose2& a, double a_length, double a_width, const Pose2& b, double b_length,
+             double b_width) {
+  const Vec2 local = a.ToLocal(b.position);
+  return std::fabs(local.x) < (a_length + b_length) / 2.0 &&
+         std::fabs(local.y) < (a_width + b_width) / 2.0;
+}
+
+TEST(ScenarioEngine, StaticCutInCarCutsInFrontOfTheEgoAtItsTriggerAndABlindEgoHitsIt) {
+  ScenarioRun run(kSuites / "bench2drive220/StaticCutIn_1.yaml");
+  const double speed = 12.0;
+  while (!run.episode().triggered()) run.Drive(speed, 0.05);
+  const Pose2 beside = *run.episode().Point("beside_adversary");
+  const auto* adversary = run.episode().FindActor("adversary");
+  ASSERT_TRUE(adversary && adversary->visible);
+  const Vec2 parked = adversary->pose.position;
+  // It stands in the side lane (right of the ego's) until the ego is 2.7 s or 15 m away.
+  EXPECT_GT(beside.ToLocal(parked).y, -4.5);
+  EXPECT_LT(beside.ToLocal(parked).y, -2.5);
+  bool hit = false;
+  double gap_at_start = -1.0;
+  for (int i = 0; i < 400 && !run.episode().ended(); ++i) {
+    run.Drive(speed, 0.05);
+    const auto* a = run.episode().FindActor("adversary");
+    if (gap_at_start < 0.0 && a->moving) {
+      gap_at_start = Distance(run.ego().pose.position, beside.position);
+    }
+    if (gap_at_start < 0.0) {
+      EXPECT_EQ(a->pose.position, parked);
+    } else if (Overlap(run.ego().pose, run.ego().length, run.ego().width, a->pose, a->length,
+                       a->width)) {
+      hit = true;
+      // In the ego's lane when they meet: it cut in front, it did not wait beside the lane.
+      EXPECT_LT(std::fabs(run.ego().pose.ToLocal(a->pose.position).y), 1.0);
+      break;
+    }
+  }
+  // Fired at time to arrival 2.7 s (or 15 m) from the point beside it ...
+  ASSERT_GT(gap_at_start, 0.0);
+  EXPECT_NEAR(gap_at_start, std::max(2.7 * speed, 15.0), speed * 0.05 + 0.5);
+  // ... and starting from standstill it is in the way of an ego that does not brake.
+  EXPECT_TRUE(hit);
+}
+
+TEST(ScenarioEngine, VanillaRedLightIsRedWhenACarFromTheRouteStartArrives) {
+  for (int index = 1; index <= 5; ++index) {
+    const std::string file =
+        "bench2drive220/VanillaSignalizedTurnEncounterRedLight_" + std::to_string(index) + ".yaml";
+    ScenarioRun run(kSuites / file);
+    const auto lines = routes::StopLinesOnRoute(run.network(), run.route());
+    ASSERT_FALSE(lines.empty()) << file;
+    const Vec2 line = (lines.front().left + lines.front().right) * 0.5;
+    // The ego as a blind planner drives it: from standstill at 1.5 m/s^2 up to 8 m/s.
+    double speed = 0.0;
+    double triggered_at = -1.0;
+    double time = 0.0;
+    size_t red_overrides = 0;
+    while (Distance(run.ego().pose.position, line) > 1.0 && time < 30.0) {
+      speed = std::min(8.0, speed + 1.5 * 0.05);
+      run.Drive(speed, 0.05);
+      time += 0.05;
+      if (triggered_at < 0.0 && run.episode().triggered()) {
+        triggered_at = time;
+        red_overrides = run.world.overrides.size();
+      }
+    }
+    ASSERT_GT(triggered_at, 0.0) << file;
+    ASSERT_GT(red_overrides, 0u) << file;
+    // At the stop line the red of T is still on: no green override has come yet.
+    EXPECT_LT(time - triggered_at, 5.0) << file;
+    EXPECT_EQ(run.world.overrides.size(), red_overrides) << file;
+    for (const auto& [link, state] : run.world.overrides) {
+      EXPECT_EQ(state, SignalState::kRed) << file << " " << link;
+    }
+  }
+}
+
+TEST(ScenarioEngine, ParkingExitCarBesideTheEgoStartsFromStandstill) {
+  ScenarioRun run(kSuites / "bench2drive220/ParkingExit_1.yaml");
+  const Pose2 start = *run.episode().ego_start();
+  run.Drive(0.0, 0.05);
+  const auto* passing = run.episode().FindActor("passing");
+  ASSERT_TRUE(passing && passing->visible);
+  // Beside the ego in the driving lane, on its left.
+  const Vec2 local = start.ToLocal(passing->pose.position);
+  EXPECT_LT(std::fabs(local.x), 1.0);
+  EXPECT_GT(local.y, 2.0);
+  EXPECT_LT(local.y, 4.0);
+  // Gathering speed: still beside the ego after a second, so pulling straight out hits it.
+  run.Drive(0.0, 1.0);
+  const auto* later = run.episode().FindActor("passing");
+  EXPECT_LT(Norm(later->velocity), 4.0);
+  EXPECT_LT(start.ToLocal(later->pose.position).x, (4.89 + later->length) / 2.0);
+}
+
+TEST(ScenarioEngine, FlowCarsNeverSpawnOntoEachOther) {
+  // A prefilled flow (MergerIntoSlowTraffic_2 was refused mid-run for this) and the ego waiting
+  // on a flow's path: the source waits until it is clear.
+  for (const char* file : {"bench2drive220/MergerIntoSlowTraffic_2.yaml",
+                           "bench2drive220/SignalizedJunctionRightTurn_3.yaml",
+                           "bench2drive220/CrossingBicycleFlow_3.yaml"}) {
+    ScenarioRun run(kSuites / file);
+    int checked = 0;
+    for (int i = 0; i < 60 * 20 && !run.episode().ended(); ++i) {
+      run.Drive(i < 40 ? 8.0 : 0.0, 0.05);
+      const auto& actors = run.episode().actors();
+      for (size_t a = 0; a < actors.size(); ++a) {
+        if (!actors[a].visible || !actors[a].name.starts_with("flow")) continue;
+        ++checked;
+        for (size_t b = a + 1; b < actors.size(); ++b) {
+          if (!actors[b].visible || !actors[b].name.starts_with("flow")) continue;
+          EXPECT_FALSE(Overlap(actors[a].pose, actors[a].length, actors[a].width, actors[b].pose,
+                               actors[b].length, actors[b].width))
+              << file << ": " << actors[a].name << " and " << actors[b].name << " at tick " << i;
+        }
+      }
+    }
+    EXPECT_GT(checked, 0) << file;
+  }
+}
+
 TEST(ScenarioEngine, SignalisedLeftTurnFreezesLightsAndRunsAFlowThatNeverYields) {
   ScenarioRun run(kSuites / "bench2drive220/SignalizedJunctionLeftTurnEnterFlow_1.yaml");
   run.Drive(0.0, 0.05);

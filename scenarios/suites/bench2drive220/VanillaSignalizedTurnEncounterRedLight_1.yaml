@@ -2,6 +2,6 @@
 name: VanillaSignalizedTurnEncounterRedLight_1
 extends: VanillaSignalizedTurnEncounterRedLight
 town: town08_dos_wide
-keypoints: [[402, 340], [355, 402]]
+keypoints: [[402, 362], [355, 402]]
 weather: 23
 trigger: {from: route, s: 4}

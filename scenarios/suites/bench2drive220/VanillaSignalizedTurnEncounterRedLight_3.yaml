@@ -2,6 +2,6 @@
 name: VanillaSignalizedTurnEncounterRedLight_3
 extends: VanillaSignalizedTurnEncounterRedLight
 town: town08_dos_wide
-keypoints: [[60, 10], [10, 45]]
+keypoints: [[38, 10], [10, 45]]
 weather: 6
 trigger: {from: route, s: 4}

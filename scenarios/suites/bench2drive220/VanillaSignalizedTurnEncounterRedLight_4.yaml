@@ -2,6 +2,6 @@
 name: VanillaSignalizedTurnEncounterRedLight_4
 extends: VanillaSignalizedTurnEncounterRedLight
 town: town08_dos_wide
-keypoints: [[402, -60], [355, 2]]
+keypoints: [[402, -38], [355, 2]]
 weather: 10
 trigger: {from: route, s: 4}

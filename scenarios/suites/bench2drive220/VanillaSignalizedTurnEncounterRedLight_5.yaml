@@ -2,6 +2,6 @@
 name: VanillaSignalizedTurnEncounterRedLight_5
 extends: VanillaSignalizedTurnEncounterRedLight
 town: town08_dos_wide
-keypoints: [[-10, 460], [-45, 410]]
+keypoints: [[-10, 438], [-45, 410]]
 weather: 14
 trigger: {from: route, s: 4}
