@@ -11,3 +11,8 @@ add_dependencies(render_camera_test loopbench_towns)
 loopbench_add_test(render_visibility_test SOURCES visibility_test.cc
   DEPS loopbench::render loopbench::routes LABEL unit)
 add_dependencies(render_visibility_test loopbench_towns)
+# Visibility ground truth on DOS_01 and DOS_04 cases of dos100 (scenario engine, cameras).
+loopbench_add_test(render_visibility_dos_test SOURCES visibility_dos_test.cc
+  DEPS loopbench::render loopbench::scenarios loopbench::routes LABEL unit)
+target_include_directories(render_visibility_dos_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/scenarios)
+add_dependencies(render_visibility_dos_test loopbench_towns)

@@ -11,3 +11,7 @@ add_dependencies(scenario_sim_world_test loopbench_towns)
 loopbench_add_test(scenario_dos_test SOURCES dos_test.cc
   DEPS loopbench::scenarios loopbench::routes LABEL unit)
 add_dependencies(scenario_dos_test loopbench_towns)
+# DOS occlusion: the 2D line of sight over every dos100 case (the hidden actor really hidden).
+loopbench_add_test(scenario_dos_occlusion_test SOURCES dos_occlusion_test.cc
+  DEPS loopbench::scenarios loopbench::routes loopbench::sim LABEL unit)
+add_dependencies(scenario_dos_occlusion_test loopbench_towns)

@@ -10,5 +10,6 @@ parameters:
   truck1_s: 15.72
   truck2_s: 22.97
   walker_s: 19.22
-  crossing_distance: 7.25
+  walker_lateral: 0.7
+  crossing_distance: 7.95
   lane_hops: 1

@@ -10,5 +10,6 @@ parameters:
   truck1_s: 15.89
   truck2_s: 23.14
   walker_s: 19.39
+  walker_lateral: 0.0
   crossing_distance: 11.25
   lane_hops: 2
