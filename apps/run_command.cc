@@ -71,6 +71,8 @@ int Run(const Arguments& args) {
       options.bev = true;
     } else if (arg == "--video") {
       options.video = true;
+    } else if (arg == "--visibility") {
+      options.visibility = true;
     } else if (arg == "--workers") {
       options.workers = IntValue(args, &i);
     } else if (arg == "--resume") {
@@ -123,6 +125,10 @@ LOOPBENCH_COMMAND(run, "run",
                   "cameras, BEV,\n"
                   "                     speed, command, infractions) and a still at each "
                   "infraction\n"
+                  "    --visibility     also write routes/<id>.visibility.csv: per tick, camera "
+                  "and scenario actor,\n"
+                  "                     visible / total instance pixels and 2D line of sight "
+                  "(docs/dos.md)\n"
                   "    --workers        worker processes, one route each at a time (default: "
                   "one per core)\n"
                   "    --resume         finish the run in --out (after a kill or a crash)\n"

@@ -1,7 +1,7 @@
 # runner: the episode loop, suite runs in worker processes, and the results folder.
 loopbench_add_module(runner
   SOURCES src/closed_loop.cc src/episode.cc src/scripted_actor.cc src/suite_runner.cc
-          src/worker_pool.cc src/run_files.cc src/merge.cc
+          src/worker_pool.cc src/run_files.cc src/merge.cc src/visibility_log.cc
   PUBLIC_DEPS loopbench::common loopbench::agents loopbench::metrics loopbench::routes
               loopbench::scenarios
   PRIVATE_DEPS loopbench::sim loopbench::render)

@@ -19,6 +19,7 @@
 #include "loopbench/sim/world.h"
 
 #include "scripted_actor.h"
+#include "visibility_log.h"
 
 namespace loopbench::runner {
 
@@ -192,6 +193,7 @@ struct ClosedLoop::Impl {
   /// the step, and used both for that tick's record and the next tick's observation.
   std::vector<SignalState> signals;
   std::optional<CameraState> cameras;  ///< Only when the planner asks for cameras or for video.
+  std::unique_ptr<VisibilityLog> visibility;  ///< Only for --visibility.
 
   Impl(const PreparedEpisode& e, agents::Planner& p, const metrics::CriteriaParams& criteria)
       : episode(e),
@@ -345,6 +347,26 @@ struct ClosedLoop::Impl {
     }
   }
 
+  /// Visibility ground truth of the world after this tick (--visibility).
+  void WriteVisibility() {
+    if (!visibility) return;
+    render::SceneSnapshot snapshot;
+    snapshot.ego = world->ego();
+    snapshot.actors = world->actors();
+    snapshot.stop_lines = episode.header.stop_lines;
+    snapshot.signals = signals;
+    snapshot.props = StopSignProps(*episode.network);
+    std::vector<std::pair<ActorId, std::string>> names;
+    if (scenario) {
+      for (const auto& actor : scenario->actors()) names.emplace_back(actor.id, actor.name);
+    }
+    try {
+      visibility->Write(world->tick(), snapshot, names);
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("visibility: ") + error.what());
+    }
+  }
+
   agents::Observation Observe() {
     agents::Observation observation;
     observation.tick = world->tick();
@@ -460,6 +482,14 @@ ClosedLoop::ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
     throw AgentSensorError(std::string("planner sensors: ") + error.what());
   }
   impl_->StartCameras(request, video);
+  if (!video.visibility_file.empty()) {
+    try {
+      impl_->visibility = std::make_unique<VisibilityLog>(video.visibility_file, *episode.network,
+                                                          MixSeed(episode.spec.seed, "town"));
+    } catch (const std::exception& error) {
+      throw SimulationError(std::string("visibility: ") + error.what());
+    }
+  }
   try {
     planner.Reset(MixSeed(episode.spec.seed, "agent"));
   } catch (const std::exception& error) {
@@ -475,6 +505,7 @@ metrics::EndReason ClosedLoop::Tick() {
   impl_->trace.ticks.push_back(impl_->Record());
   const metrics::EndReason reason = impl_->evaluator.Update(impl_->trace.ticks.back());
   impl_->WriteVideoFrame();
+  impl_->WriteVisibility();
   return reason;
 }
 

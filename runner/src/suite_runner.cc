@@ -259,6 +259,9 @@ RunSummary RunSuite(const RunOptions& options,
       video.stem = entry.file_stem;
       video.planner = options.agent;
     }
+    if (options.visibility) {
+      video.visibility_file = options.out_dir / "routes" / (entry.file_stem + ".visibility.csv");
+    }
     EpisodeOutcome outcome =
         RunEpisode(episode, *planner, metrics::ProfileByName(episode.spec.criteria_profile), video);
     outcome.record.route_id = entry.route_id;

@@ -48,6 +48,9 @@ struct VideoOptions {
   int camera_width{320};      ///< pixels per camera of the video's rig.
   int camera_height{180};     ///< pixels.
   int bev_size{360};          ///< pixels, square, 0.25 m per pixel.
+  /// Visibility ground truth (`loopbench run --visibility`, docs/dos.md): per tick, camera and
+  /// scenario actor, visible / total instance pixels and the 2D line of sight. Empty: off.
+  std::filesystem::path visibility_file;
 };
 
 /// The closed loop of one episode: the world (and through it the process's one SUMO), the

@@ -36,6 +36,9 @@ struct RunOptions {
   /// infractions overlaid, one frame per tick) and routes/<id>_infraction_<tick>.png at each
   /// new infraction. Rendered in the workers; the scores do not change.
   bool video{false};
+  /// Write routes/<id>.visibility.csv: per tick, camera and scenario actor, visible / total
+  /// instance pixels and 2D line of sight (docs/dos.md). The scores do not change.
+  bool visibility{false};
   int workers{0};      ///< Worker processes; 0: one per core.
   bool resume{false};  ///< Finish the run in out_dir: keep its records, run the rest.
   bool force{false};   ///< Resume even when out_dir's run used another suite or agent.
