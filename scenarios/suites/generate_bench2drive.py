@@ -153,7 +153,7 @@ def generate():
         heading = arms[(i // len(SIGNALISED) + i) % len(arms)]
         big = town == "town08_dos_wide"
         off = offsets[0] if lane == "right" else offsets[1]
-        before = (38 if big else 30) if short else (60 if big else 45)
+        before = (38 if big else 22) if short else (60 if big else 45)
         return town, junction_route(centre, heading, t, off, off, before, 45 if big else 35), \
             "%s turn at the signalised junction (%g, %g) of %s, approaching %s" % (
                 {"L": "left", "R": "right", "S": "straight"}[t], centre[0], centre[1], town, heading)

@@ -2,6 +2,6 @@
 name: VanillaSignalizedTurnEncounterRedLight_2
 extends: VanillaSignalizedTurnEncounterRedLight
 town: town01_grid
-keypoints: [[170, 194.75], [194.75, 165]]
+keypoints: [[178, 194.75], [194.75, 165]]
 weather: 1
 trigger: {from: route, s: 4}
