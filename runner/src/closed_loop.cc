@@ -31,6 +31,14 @@ sim::WorldParams MakeWorldParams(const PreparedEpisode& episode, const Pose2& eg
   params.seed = MixSeed(episode.spec.seed, "traffic");
   params.ego_start = ego_start;
   params.background_vehicles = episode.spec.background_vehicles;
+  // The suite's `background:` (sim::BackgroundMode); parked cars come with BackgroundActivity.
+  if (episode.spec.background_mode == "bench2drive") {
+    params.background_mode = sim::BackgroundMode::kBench2Drive;
+    for (const routes::ParkingSlot& slot : episode.network->ParkingSlots()) {
+      params.parking_slots.push_back(slot.pose);
+    }
+  }
+  params.background_pedestrians = episode.spec.background_pedestrians;
   // SUMO then knows the ego's links, so traffic on minor roads yields to it at junctions.
   for (const RoutePoint& point : episode.header.route.points) {
     params.ego_route.push_back(point.pose.position);

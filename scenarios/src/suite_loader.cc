@@ -208,7 +208,9 @@ Suite LoadSuite(const std::filesystem::path& file) {
         "malformed YAML: " + error.msg);
   }
   const YamlReader reader(file);
-  reader.RequireKeys(root, {"name", "town", "seed", "background_vehicles", "criteria", "routes"},
+  reader.RequireKeys(root,
+                     {"name", "town", "seed", "background_vehicles", "background",
+                      "background_pedestrians", "criteria", "routes"},
                      "the suite");
   Suite suite;
   suite.file = file;
@@ -230,6 +232,17 @@ Suite LoadSuite(const std::filesystem::path& file) {
       root["background_vehicles"]
           ? static_cast<int>(reader.Number(root["background_vehicles"], "background_vehicles"))
           : 0;
+  std::string background_mode = "random";
+  if (const YAML::Node background = root["background"]) {
+    background_mode = reader.String(background, "background");
+    if (background_mode != "random" && background_mode != "bench2drive") {
+      reader.Fail(background, "unknown background '" + background_mode + "' (random, bench2drive)");
+    }
+  }
+  int background_pedestrians = 0;
+  if (const YAML::Node pedestrians = root["background_pedestrians"]) {
+    background_pedestrians = static_cast<int>(reader.Number(pedestrians, "background_pedestrians"));
+  }
   std::string criteria_profile = "bench2drive";
   if (const YAML::Node criteria = root["criteria"]) {
     criteria_profile = reader.String(criteria, "criteria");
@@ -248,6 +261,8 @@ Suite LoadSuite(const std::filesystem::path& file) {
       reader.Fail(route, "duplicate route id '" + episode.route_id + "'");
     }
     episode.criteria_profile = criteria_profile;
+    episode.background_mode = background_mode;
+    episode.background_pedestrians = background_pedestrians;
     episode.index = static_cast<int>(suite.episodes.size());
     suite.episodes.push_back(std::move(episode));
   }

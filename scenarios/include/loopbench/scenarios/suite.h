@@ -37,6 +37,12 @@ struct EpisodeSpec {
   std::vector<Vec2> keypoints;  ///< Net frame.
   std::vector<ScriptedActorSpec> actors;
   int background_vehicles{0};
+  /// The suite's `background:` key: "random" (background_vehicles on random routes, the
+  /// default) or "bench2drive" (BackgroundActivity's density near the ego and parked cars in
+  /// the town's parking slots; sim::BackgroundMode).
+  std::string background_mode{"random"};
+  /// The suite's `background_pedestrians:` SUMO persons near the ego.
+  int background_pedestrians{0};
   std::uint64_t seed{0};  ///< Derived from the suite seed and the route id.
   std::string source;     ///< "file:line" of the route, for messages.
   /// The route's scenario (a `scenario:` file), null for a plain route. Run it with
