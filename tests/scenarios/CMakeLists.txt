@@ -15,3 +15,10 @@ add_dependencies(scenario_dos_test loopbench_towns)
 loopbench_add_test(scenario_dos_occlusion_test SOURCES dos_occlusion_test.cc
   DEPS loopbench::scenarios loopbench::routes loopbench::sim LABEL unit)
 add_dependencies(scenario_dos_occlusion_test loopbench_towns)
+# Long: all 220 bench2drive220 routes with the expert and with lane-follow, then the outcome
+# table's invariants (scripts/outcome_table.py --check); the table lands in the build folder.
+find_program(LOOPBENCH_OUTCOMES_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME scenario_bench2drive220_outcomes
+  COMMAND ${LOOPBENCH_OUTCOMES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench2drive220_outcomes_test.py
+          $<TARGET_FILE:loopbench> ${CMAKE_BINARY_DIR}/bench2drive220_outcomes)
+set_tests_properties(scenario_bench2drive220_outcomes PROPERTIES LABELS long TIMEOUT 3600)
