@@ -87,21 +87,13 @@ int Score(const Arguments& args) {
     std::cout << "\n";
   }
 
-  const metrics::Bench2DriveSummary summary = metrics::SummariseBench2Drive(run, mode);
-  const fs::path results_file =
-      fs::exists(folder / "merged.json") ? folder / "merged.json" : folder / "checkpoint.json";
-  const std::string stem = (results_file.parent_path() / results_file.stem()).string();
-  metrics::WriteAbilityJson(stem + "_ability.json", summary.abilities);
-  std::string note;
-  for (const std::string& line : summary.notes) note += (note.empty() ? "" : "; ") + line;
-  metrics::WriteEfficiencyComfortJson(stem + "_efficiency_comfort.json", summary.efficiency,
-                                      summary.comfort, std::string(metrics::ToString(mode)), note);
-  std::cout << metrics::FormatTable(metrics::Bench2DriveTable({run.name}, {summary}),
+  const metrics::SummaryFiles files = metrics::WriteSummaryFiles(run, mode);
+  std::cout << metrics::FormatTable(metrics::Bench2DriveTable({run.name}, {files.summary}),
                                     metrics::TableFormat::kMarkdown);
   std::cout << "\n"
             << run.records.size() - static_cast<std::size_t>(mismatches) << "/"
-            << run.records.size() << " records recomputed from their traces match.\nWrote " << stem
-            << "_ability.json and " << stem << "_efficiency_comfort.json\n";
+            << run.records.size() << " records recomputed from their traces match.\nWrote "
+            << files.ability.string() << " and " << files.efficiency_comfort.string() << "\n";
   return mismatches == 0 ? kExitOk : kExitFailure;
 }
 

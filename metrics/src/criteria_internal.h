@@ -212,16 +212,23 @@ class StopSignCriterion {
 };
 
 /// YieldToEmergencyVehicleTest and ScenarioTimeoutTest, from the events the scenario engine
-/// reports per tick.
+/// reports per tick. A yield test fails when, on its last update, the ego is ahead of the
+/// emergency vehicle (ev_forward . (ego - ev) > 0); it terminates when its scenario ends
+/// (TickRecord::emergency_vehicle_checks) or, still running, when the route ends
+/// (TerminationEvents on the last tick's TickRecord::emergency_vehicles_active).
 class ScenarioCriteria {
  public:
   explicit ScenarioCriteria(const CriteriaParams& params);
   void Update(const TickRecord& tick);
   const std::vector<CriterionEvent>& events() const { return events_; }
+  /// The events the yield tests still running add when the route ends now.
+  std::vector<CriterionEvent> TerminationEvents() const;
 
  private:
   double yield_coefficient_;
   double timeout_coefficient_;
+  Vec2 last_ego_position_;
+  std::vector<EmergencyVehicleCheck> running_;  ///< The last tick's running yield tests.
   std::vector<CriterionEvent> events_;
 };
 

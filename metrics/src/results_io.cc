@@ -8,9 +8,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -441,10 +443,11 @@ void WriteMerged(const std::filesystem::path& file, const std::vector<RouteRecor
     return a->route_id > b->route_id;
   });
   Json list = Json::array();
+  for (const RouteRecord* record : sorted) list.push_back(RecordJson(*record, false));
+  // merge_route_json.py sums before it sorts, in the checkpoints' record order.
   double composed_sum = 0.0;
   int successes = 0;
-  for (const RouteRecord* record : sorted) {
-    list.push_back(RecordJson(*record, false));
+  for (const RouteRecord* record : MergeOrder(records)) {
     composed_sum += record->score_composed;
     if (IsSuccess(*record)) ++successes;
   }
@@ -456,6 +459,43 @@ void WriteMerged(const std::filesystem::path& file, const std::vector<RouteRecor
   root["eval num"] = static_cast<int>(records.size());
   WriteAtomically(file, Dump(root));
 }
+
+namespace {
+/// (route number, repetition) of "RouteScenario_<N>_rep<R>", or nullopt for another form.
+std::optional<std::pair<long long, long long>> RouteNumber(const std::string& route_id) {
+  const std::size_t rep = route_id.rfind("_rep");
+  if (rep == std::string::npos || rep == 0) return std::nullopt;
+  const std::size_t start = route_id.rfind('_', rep - 1);
+  if (start == std::string::npos || start + 1 >= rep) return std::nullopt;
+  const auto digits = [](std::string_view text) {
+    return !text.empty() &&
+           std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  const std::string_view id(route_id);
+  const std::string_view number = id.substr(start + 1, rep - start - 1);
+  const std::string_view repetition = id.substr(rep + 4);
+  if (!digits(number) || !digits(repetition) || number.size() > 15 || repetition.size() > 15) {
+    return std::nullopt;
+  }
+  return std::make_pair(std::stoll(std::string(number)), std::stoll(std::string(repetition)));
+}
+
+/// A merged file's records lost their checkpoint order: rank them by route number and
+/// repetition (ids of another form after those, in file order).
+void RankByRouteNumber(std::vector<RouteRecord>& records) {
+  std::vector<std::size_t> order(records.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<std::optional<std::pair<long long, long long>>> keys;
+  for (const RouteRecord& record : records) keys.push_back(RouteNumber(record.route_id));
+  std::stable_sort(order.begin(), order.end(), [&keys](std::size_t a, std::size_t b) {
+    if (keys[a].has_value() != keys[b].has_value()) return keys[a].has_value();
+    return keys[a].has_value() && *keys[a] < *keys[b];
+  });
+  for (std::size_t rank = 0; rank < order.size(); ++rank) {
+    records[order[rank]].index = static_cast<int>(rank);
+  }
+}
+}  // namespace
 
 std::vector<RouteRecord> ReadRecords(const std::filesystem::path& file) {
   const std::string name = file.string();
@@ -483,6 +523,7 @@ std::vector<RouteRecord> ReadRecords(const std::filesystem::path& file) {
 
   std::vector<RouteRecord> records;
   std::map<std::string, std::size_t> seen;
+  bool indexed = false;
   for (std::size_t i = 0; i < list->size(); ++i) {
     const RecordReader reader(name, i, (*list)[i]);
     RouteRecord record = reader.Read(i);
@@ -490,8 +531,10 @@ std::vector<RouteRecord> ReadRecords(const std::filesystem::path& file) {
     if (!inserted) {
       reader.Fail("route_id", "duplicates record " + std::to_string(existing->second));
     }
+    if ((*list)[i].is_object() && (*list)[i].contains("index")) indexed = true;
     records.push_back(std::move(record));
   }
+  if (!indexed) RankByRouteNumber(records);
   return records;
 }
 

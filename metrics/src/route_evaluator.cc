@@ -131,6 +131,11 @@ struct RouteEvaluator::Impl {
       if (list.events == &min_speed_.events() && params_.min_speed_checkpoints) {
         if (auto last = min_speed_.TerminationEvent()) add(*last, last_tick_, last_position_);
       }
+      if (list.events == &scenario_.events()) {
+        for (const auto& event : scenario_.TerminationEvents()) {
+          add(event, last_tick_, last_position_);
+        }
+      }
     }
     return all;
   }

@@ -3,7 +3,18 @@
 // Success and the suite aggregates, as Bench2Drive's tools/merge_route_json.py computes them.
 #include "loopbench/metrics/route_record.h"
 
+#include <algorithm>
+
 namespace loopbench::metrics {
+
+std::vector<const RouteRecord*> MergeOrder(const std::vector<RouteRecord>& records) {
+  std::vector<const RouteRecord*> order;
+  order.reserve(records.size());
+  for (const RouteRecord& record : records) order.push_back(&record);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const RouteRecord* a, const RouteRecord* b) { return a->index < b->index; });
+  return order;
+}
 
 bool IsSuccess(const RouteRecord& record) {
   if (record.status != "Completed" && record.status != "Perfect") return false;
@@ -21,11 +32,13 @@ SuiteSummary Summarise(const std::vector<RouteRecord>& records, int route_count)
   double route_sum = 0.0;
   double penalty_sum = 0.0;
   int successes = 0;
-  for (const RouteRecord& record : records) {
-    composed_sum += record.score_composed;
-    route_sum += record.score_route;
-    penalty_sum += record.score_penalty;
-    if (IsSuccess(record)) ++successes;
+  // merge_route_json.py adds in its files' record order with plain float additions, so the
+  // same order gives the same last digit.
+  for (const RouteRecord* record : MergeOrder(records)) {
+    composed_sum += record->score_composed;
+    route_sum += record->score_route;
+    penalty_sum += record->score_penalty;
+    if (IsSuccess(*record)) ++successes;
   }
   if (route_count > 0) {
     summary.driving_score = composed_sum / route_count;

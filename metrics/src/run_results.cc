@@ -49,6 +49,18 @@ RunResults LoadRun(const fs::path& run, ComfortMode mode) {
   const fs::path checkpoint = run / "checkpoint.json";
   if (fs::exists(merged)) {
     results.records = ReadRecords(merged);
+    if (fs::exists(checkpoint)) {
+      // The checkpoint keeps each record's index, the order merge_route_json.py sums in.
+      std::map<std::string, int> indices;
+      for (const RouteRecord& record : ReadRecords(checkpoint)) {
+        indices[record.route_id] = record.index;
+      }
+      for (RouteRecord& record : results.records) {
+        if (const auto found = indices.find(record.route_id); found != indices.end()) {
+          record.index = found->second;
+        }
+      }
+    }
   } else if (fs::exists(checkpoint)) {
     results.records = ReadRecords(checkpoint);
   } else {
@@ -85,8 +97,9 @@ Bench2DriveSummary SummariseBench2Drive(const RunResults& run, ComfortMode mode)
   summary.abilities = ComputeAbilities(run.records, have_traces ? &run.junctions : nullptr);
   if (!summary.abilities.note.empty()) summary.notes.push_back(summary.abilities.note);
   if (!run.records.empty() && run.comfort.size() == run.records.size()) {
+    // efficiency_smoothness_benchmark.py sums in merged.json's record order.
     double sum = 0.0;
-    for (const auto& [id, comfort] : run.comfort) sum += comfort.score;
+    for (const RouteRecord& record : run.records) sum += run.comfort.at(record.route_id).score;
     summary.comfort = sum / static_cast<double>(run.comfort.size()) * 100.0;
   } else {
     summary.notes.push_back(run.loopbench_folder
@@ -95,6 +108,24 @@ Bench2DriveSummary SummariseBench2Drive(const RunResults& run, ComfortMode mode)
                                   "Bench2Drive results file does not hold");
   }
   return summary;
+}
+
+SummaryFiles WriteSummaryFiles(const RunResults& run, ComfortMode mode) {
+  SummaryFiles files;
+  files.summary = SummariseBench2Drive(run, mode);
+  const fs::path folder = run.loopbench_folder ? run.source : run.source.parent_path();
+  const fs::path results = !run.loopbench_folder                ? run.source
+                           : fs::exists(folder / "merged.json") ? folder / "merged.json"
+                                                                : folder / "checkpoint.json";
+  const std::string stem = (results.parent_path() / results.stem()).string();
+  files.ability = stem + "_ability.json";
+  files.efficiency_comfort = stem + "_efficiency_comfort.json";
+  WriteAbilityJson(files.ability, files.summary.abilities);
+  std::string note;
+  for (const std::string& line : files.summary.notes) note += (note.empty() ? "" : "; ") + line;
+  WriteEfficiencyComfortJson(files.efficiency_comfort, files.summary.efficiency,
+                             files.summary.comfort, std::string(ToString(mode)), note);
+  return files;
 }
 
 DosSummary SummariseDos(const RunResults& run) {

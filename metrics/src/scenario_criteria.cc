@@ -13,10 +13,16 @@ ScenarioCriteria::ScenarioCriteria(const CriteriaParams& params)
     : yield_coefficient_(params.penalty_yield_emergency),
       timeout_coefficient_(params.penalty_scenario_timeout) {}
 
+namespace {
+// YieldToEmergencyVehicleTest.update(): FAILURE while the ego is still ahead of the vehicle.
+bool EgoAhead(const EmergencyVehicleCheck& check, Vec2 ego_position) {
+  return Dot(check.pose.Forward(), ego_position - check.pose.position) > 0.0;
+}
+}  // namespace
+
 void ScenarioCriteria::Update(const TickRecord& tick) {
   for (const EmergencyVehicleCheck& check : tick.emergency_vehicle_checks) {
-    // FAILURE when the ego is still ahead of the emergency vehicle as the test ends.
-    if (Dot(check.pose.Forward(), tick.ego.pose.position - check.pose.position) > 0.0) {
+    if (EgoAhead(check, tick.ego.pose.position)) {
       events_.push_back({"yield_emergency_vehicle_infractions",
                          "Agent failed to yield to an emergency vehicle", yield_coefficient_});
     }
@@ -24,6 +30,21 @@ void ScenarioCriteria::Update(const TickRecord& tick) {
   for (int i = 0; i < tick.scenario_timeouts; ++i) {
     events_.push_back({"scenario_timeouts", "Agent timed out a scenario", timeout_coefficient_});
   }
+  running_ = tick.emergency_vehicles_active;
+  last_ego_position_ = tick.ego.pose.position;
+}
+
+std::vector<CriterionEvent> ScenarioCriteria::TerminationEvents() const {
+  // Bench2Drive terminates every criterion at the route's end, so a yield test whose scenario
+  // is still running reports its last update's verdict then.
+  std::vector<CriterionEvent> events;
+  for (const EmergencyVehicleCheck& check : running_) {
+    if (EgoAhead(check, last_ego_position_)) {
+      events.push_back({"yield_emergency_vehicle_infractions",
+                        "Agent failed to yield to an emergency vehicle", yield_coefficient_});
+    }
+  }
+  return events;
 }
 
 namespace {

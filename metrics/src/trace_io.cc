@@ -219,6 +219,11 @@ void WriteTrace(const std::filesystem::path& file, const Trace& trace, const Tra
       w.U32(c.vehicle.value);
       w.Pose(c.pose);
     }
+    w.Count(t.emergency_vehicles_active.size());
+    for (const EmergencyVehicleCheck& c : t.emergency_vehicles_active) {
+      w.U32(c.vehicle.value);
+      w.Pose(c.pose);
+    }
   }
   WriteBytesAtomically(file, w.bytes());
 }
@@ -230,11 +235,13 @@ TraceFileInfo ReadPreamble(Reader& r) {
     if (static_cast<char>(r.U8()) != c) r.Fail("is not a loopbench trace (wrong magic)");
   }
   const std::uint32_t version = r.U32();
-  if (version != kTraceFormatVersion) {
-    r.Fail("trace format version " + std::to_string(version) + "; this loopbench reads version " +
+  if (version < kOldestTraceFormatVersion || version > kTraceFormatVersion) {
+    r.Fail("trace format version " + std::to_string(version) + "; this loopbench reads versions " +
+           std::to_string(kOldestTraceFormatVersion) + " to " +
            std::to_string(kTraceFormatVersion));
   }
   TraceFileInfo info;
+  info.format_version = version;
   info.record_id = r.Str();
   info.profile = r.Str();
   info.status_override = r.Str();
@@ -366,6 +373,13 @@ Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info) {
       c.vehicle.value = r.U32();
       c.pose = r.Pose("an emergency vehicle pose");
     }
+    if (read_info.format_version >= 2) {
+      t.emergency_vehicles_active.resize(r.Count(28));
+      for (EmergencyVehicleCheck& c : t.emergency_vehicles_active) {
+        c.vehicle.value = r.U32();
+        c.pose = r.Pose("an emergency vehicle pose");
+      }
+    }
   }
   r.set_tick(-1);
   if (r.offset() != r.size()) r.Fail("unexpected bytes after the last tick");
@@ -374,10 +388,9 @@ Trace ReadTrace(const std::filesystem::path& file, TraceFileInfo* info) {
 }
 
 std::string HarnessStatus(const RouteRecord& record) {
-  for (const char* status :
-       {"Failed - Simulation crashed", "Failed - Agent crashed",
-        "Failed - Agent couldn't be set up", "Failed - Agent's sensors were invalid",
-        kStatusScenarioRefused}) {
+  for (const char* status : {"Failed - Simulation crashed", "Failed - Agent crashed",
+                             "Failed - Agent couldn't be set up",
+                             "Failed - Agent's sensors were invalid", kStatusScenarioRefused}) {
     if (record.status == status) return status;
   }
   return "";

@@ -438,6 +438,15 @@ struct ClosedLoop::Impl {
         }
       }
     }
+    // Yield tests still running: judged again if the route ends before their scenario does.
+    if (!scenario->triggered() || scenario->ended()) return;
+    for (const auto& declared : scenario->scenario().criteria) {
+      if (declared.name != "yield_to_emergency_vehicle") continue;
+      const auto* vehicle = scenario->FindActor(declared.actor);
+      if (vehicle != nullptr && vehicle->visible && !vehicle->removed) {
+        record->emergency_vehicles_active.push_back({vehicle->id, vehicle->pose});
+      }
+    }
   }
 
   VehicleControl Plan() {

@@ -13,6 +13,7 @@
 
 #include "loopbench/common/error.h"
 #include "loopbench/metrics/results_io.h"
+#include "loopbench/metrics/run_results.h"
 #include "loopbench/metrics/tables.h"
 
 #ifndef LOOPBENCH_GIT_COMMIT
@@ -381,6 +382,10 @@ RunSummary WriteFinalFiles(const std::filesystem::path& dir, const RunIdentity& 
   }
   WriteFileAtomically(dir / "leaderboard.md", run.table_markdown);
   WriteFileAtomically(dir / "manifest.json", ManifestJson(identity));
+  // merged_ability.json and merged_efficiency_comfort.json, as `loopbench score` writes them
+  // (Bench2Drive's published figures use its comfort quirks).
+  metrics::WriteSummaryFiles(metrics::LoadRun(dir, metrics::ComfortMode::kBench2Drive),
+                             metrics::ComfortMode::kBench2Drive);
   return run;
 }
 

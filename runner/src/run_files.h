@@ -83,8 +83,9 @@ RunSummary WriteFinalFiles(const std::filesystem::path& dir, const RunIdentity& 
                            const std::vector<metrics::RouteRecord>& records);
 
 /// The run's own files (not routes/), for --overwrite.
-inline constexpr const char* kRunFiles[] = {"checkpoint.json", "merged.json",      "leaderboard.md",
-                                            "manifest.json",   "repetitions.json", "timings.json"};
+inline constexpr const char* kRunFiles[] = {
+    "checkpoint.json", "merged.json",   "merged_ability.json", "merged_efficiency_comfort.json",
+    "leaderboard.md",  "manifest.json", "repetitions.json",    "timings.json"};
 
 /// Refuses a folder holding a run unless `overwrite`, which removes that run's files first.
 /// @throws InputError.

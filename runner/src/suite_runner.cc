@@ -4,11 +4,18 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
+#include <span>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "loopbench/agents/planner.h"
 #include "loopbench/common/error.h"
@@ -86,6 +93,82 @@ void WriteRouteFiles(const RunOptions& options, const PreparedEpisode& episode,
   if (options.bev && !outcome.trace.ticks.empty()) {
     WriteBevPicture(episode, outcome, stem.string() + "_bev.png");
   }
+}
+
+/// Marks the worker's phase around every call into the planner, so that a worker killed by a
+/// signal (a plugin's segfault) or a hung step is blamed on the planner. Forwards everything.
+class PhaseMarkedPlanner final : public agents::Planner {
+ public:
+  explicit PhaseMarkedPlanner(std::unique_ptr<agents::Planner> inner) : inner_(std::move(inner)) {}
+  void Reset(std::uint64_t seed) override {
+    const Mark mark(WorkerPhase::kPlannerSetUp, -1);
+    inner_->Reset(seed);
+  }
+  VehicleControl Step(const agents::Observation& observation) override {
+    const Mark mark(WorkerPhase::kPlannerStep, observation.tick);
+    return inner_->Step(observation);
+  }
+  bool privileged() const override { return inner_->privileged(); }
+  SensorRequest sensors() const override {
+    const Mark mark(WorkerPhase::kPlannerSetUp, -1);
+    return inner_->sensors();
+  }
+  // Planner::ImageBuffers (camera pixels lent by the planner) is being added: this overrides
+  // it once the base declares it, and forwards whatever the inner planner lends.
+  std::vector<std::span<std::byte>> ImageBuffers() { return InnerImageBuffers(*inner_); }
+
+ private:
+  struct Mark {
+    Mark(WorkerPhase phase, long long tick) { MarkWorkerPhase(phase, tick); }
+    ~Mark() { MarkWorkerPhase(WorkerPhase::kHarness); }
+    Mark(const Mark&) = delete;
+    Mark& operator=(const Mark&) = delete;
+  };
+  template <typename P>
+  static std::vector<std::span<std::byte>> InnerImageBuffers(P& planner) {
+    if constexpr (requires { planner.ImageBuffers(); }) {
+      return planner.ImageBuffers();
+    } else {
+      return {};
+    }
+  }
+  std::unique_ptr<agents::Planner> inner_;
+};
+
+/// LOOPBENCH_AGENT_STEP_TIMEOUT (s, default 60), the step limit process planners use too.
+double StepTimeoutSeconds() {
+  const char* text = std::getenv("LOOPBENCH_AGENT_STEP_TIMEOUT");
+  if (text == nullptr || *text == '\0') return 60.0;
+  char* end = nullptr;
+  const double seconds = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(seconds > 0.0)) {
+    throw InputError("LOOPBENCH_AGENT_STEP_TIMEOUT", text, "must be positive seconds");
+  }
+  return seconds;
+}
+
+/// The status and reason of a route whose worker did not write its result.
+std::pair<std::string, std::string> UnfinishedStatus(const WorkerEnd& end) {
+  switch (end.kind) {
+    case WorkerEnd::Kind::kTimedOut:
+      return {"Failed - TickRuntime", end.message};
+    case WorkerEnd::Kind::kStepTimedOut:
+      return {"Failed - Agent crashed", end.message};
+    case WorkerEnd::Kind::kFinished:
+      return {"Failed - Simulation crashed", "the worker wrote no result"};
+    case WorkerEnd::Kind::kCrashed:
+    case WorkerEnd::Kind::kOutputError:
+      break;
+  }
+  if (end.phase == WorkerPhase::kPlannerStep) {
+    return {"Failed - Agent crashed", "the planner crashed in its step at tick " +
+                                          std::to_string(end.tick) + ": " + end.message};
+  }
+  if (end.phase == WorkerPhase::kPlannerSetUp) {
+    return {"Failed - Agent couldn't be set up",
+            "the planner crashed while being set up: " + end.message};
+  }
+  return {"Failed - Simulation crashed", end.message};
 }
 
 /// Statuses a resume runs again, as Bench2Drive's route indexer does: the harness or the
@@ -250,9 +333,9 @@ RunSummary RunSuite(const RunOptions& options,
     const RunEntry& entry = identity.entries[i];
     PreparedEpisode episode = episode_of(i);
     episode.spec.seed = entry.seed;
-    const std::unique_ptr<agents::Planner> planner = options.make_planner
-                                                         ? options.make_planner(entry.route_id)
-                                                         : agents::MakePlanner(options.agent);
+    const std::unique_ptr<agents::Planner> planner = std::make_unique<PhaseMarkedPlanner>(
+        options.make_planner ? options.make_planner(entry.route_id)
+                             : agents::MakePlanner(options.agent));
     VideoOptions video;
     if (options.video) {
       video.dir = options.out_dir / "routes";
@@ -298,10 +381,9 @@ RunSummary RunSuite(const RunOptions& options,
     } else {
       const bool timed_out = end.kind == WorkerEnd::Kind::kTimedOut;
       PreparedEpisode episode = episode_of(i);
-      EpisodeOutcome outcome = UnrunOutcome(
-          episode, timed_out ? "Failed - TickRuntime" : "Failed - Simulation crashed",
-          end.kind == WorkerEnd::Kind::kFinished ? "the worker wrote no result" : end.message,
-          metrics::ProfileByName(episode.spec.criteria_profile));
+      const auto [status, why] = UnfinishedStatus(end);
+      EpisodeOutcome outcome =
+          UnrunOutcome(episode, status, why, metrics::ProfileByName(episode.spec.criteria_profile));
       outcome.record.route_id = entry.route_id;
       outcome.record.index = entry.index;
       WriteRouteFiles(options, episode, entry, outcome);
@@ -335,7 +417,9 @@ RunSummary RunSuite(const RunOptions& options,
     if (options.on_progress) options.on_progress(state);
   };
 
-  RunInWorkers(pending, workers, options.route_timeout_s, job, done);
+  // One second over the process planners' own limit, so that they report their timeout
+  // themselves (with the route so far) and this only catches in-process planners.
+  RunInWorkers(pending, workers, options.route_timeout_s, job, done, StepTimeoutSeconds() + 1.0);
   std::filesystem::remove_all(work_dir, error);
 
   const std::vector<metrics::RouteRecord> in_order = InOrder(records);

@@ -7,11 +7,13 @@
 #include "worker_pool.h"
 
 #include <poll.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -20,7 +22,10 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "loopbench/common/error.h"
 
@@ -30,13 +35,57 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// A worker's phase, in an anonymous shared mapping its parent reads. steady_clock is the
+/// system-wide CLOCK_MONOTONIC, so the child's stamps compare with the parent's clock.
+struct SharedPhase {
+  std::atomic<int> phase{0};
+  std::atomic<long long> tick{-1};
+  std::atomic<std::int64_t> since_ns{0};  ///< steady_clock ticks when the phase began.
+};
+static_assert(std::atomic<long long>::is_always_lock_free &&
+                  std::atomic<std::int64_t>::is_always_lock_free,
+              "the phase must be readable after the child died mid-store");
+
+/// The worker's own slot (null outside a worker).
+SharedPhase* g_worker_phase = nullptr;
+
+/// One SharedPhase in memory shared with the children forked after it; unmapped at the end.
+struct PhaseMapping {
+  SharedPhase* phase{nullptr};
+  PhaseMapping() {
+    void* memory = mmap(nullptr, sizeof(SharedPhase), PROT_READ | PROT_WRITE,
+                        MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (memory == MAP_FAILED)
+      throw std::runtime_error("mmap: " + std::string(std::strerror(errno)));
+    phase = new (memory) SharedPhase();
+  }
+  ~PhaseMapping() {
+    if (phase != nullptr) munmap(phase, sizeof(SharedPhase));
+  }
+  PhaseMapping(PhaseMapping&& other) noexcept : phase(other.phase) { other.phase = nullptr; }
+  PhaseMapping& operator=(PhaseMapping&& other) noexcept {
+    std::swap(phase, other.phase);
+    return *this;
+  }
+  PhaseMapping(const PhaseMapping&) = delete;
+  PhaseMapping& operator=(const PhaseMapping&) = delete;
+};
+
 struct Running {
   std::size_t id{0};
   pid_t pid{-1};
   int fd{-1};  ///< Read end of the child's pipe; EOF when the child exits.
   Clock::time_point deadline;
   std::string message;
+  PhaseMapping shared;
 };
+
+/// The phase and tick a worker last marked.
+WorkerEnd WithPhase(WorkerEnd end, const SharedPhase& shared) {
+  end.phase = static_cast<WorkerPhase>(shared.phase.load());
+  end.tick = shared.tick.load();
+  return end;
+}
 
 void WriteAll(int fd, const std::string& text) {
   const char* data = text.data();
@@ -52,9 +101,10 @@ void WriteAll(int fd, const std::string& text) {
 
 /// Runs in the child: the job, its message into the pipe, then _exit, so that none of the
 /// parent's atexit handlers or static destructors (a test framework, say) run twice.
-[[noreturn]] void RunChild(std::size_t id, int fd, pid_t parent,
+[[noreturn]] void RunChild(std::size_t id, int fd, pid_t parent, SharedPhase* shared,
                            const std::function<WorkerReply(std::size_t)>& job) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
+  g_worker_phase = shared;
   if (getppid() != parent) _exit(1);  // the parent died before prctl took effect
   WorkerReply reply;
   try {
@@ -108,14 +158,28 @@ struct ReapGuard {
 
 }  // namespace
 
+void MarkWorkerPhase(WorkerPhase phase, long long tick) {
+  if (g_worker_phase == nullptr) return;
+  g_worker_phase->since_ns.store(Clock::now().time_since_epoch().count());
+  g_worker_phase->tick.store(tick);
+  g_worker_phase->phase.store(static_cast<int>(phase));
+}
+
 void RunInWorkers(const std::vector<std::size_t>& jobs, int workers, double timeout_s,
                   const std::function<WorkerReply(std::size_t)>& job,
-                  const std::function<void(std::size_t, const WorkerEnd&)>& done) {
+                  const std::function<void(std::size_t, const WorkerEnd&)>& done,
+                  double step_timeout_s) {
   LOOPBENCH_DEMAND(workers >= 1);
   std::vector<Running> running;
   const ReapGuard guard{&running};
   const auto limit = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(timeout_s > 0.0 ? timeout_s : 1.0e9));
+  const bool step_limited = step_timeout_s > 0.0;
+  const auto step_limit = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(step_limited ? step_timeout_s : 1.0e9));
+  // How often the parent looks at the children's steps: a step is killed at most this late.
+  const auto step_poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+      std::clamp(step_limited ? step_timeout_s / 8.0 : 60.0, 0.005, 0.25)));
   std::size_t next = 0;
 
   const auto finish = [&](std::size_t slot, const WorkerEnd& end) {
@@ -133,6 +197,7 @@ void RunInWorkers(const std::vector<std::size_t>& jobs, int workers, double time
       std::cout.flush();
       std::cerr.flush();
       std::fflush(nullptr);
+      PhaseMapping shared;
       const pid_t parent = getpid();
       const pid_t pid = fork();
       if (pid < 0) {
@@ -143,10 +208,10 @@ void RunInWorkers(const std::vector<std::size_t>& jobs, int workers, double time
       if (pid == 0) {
         close(fds[0]);
         for (const Running& other : running) close(other.fd);
-        RunChild(jobs[next], fds[1], parent, job);
+        RunChild(jobs[next], fds[1], parent, shared.phase, job);
       }
       close(fds[1]);  // so that the child's exit is EOF here
-      running.push_back({jobs[next], pid, fds[0], Clock::now() + limit, {}});
+      running.push_back({jobs[next], pid, fds[0], Clock::now() + limit, {}, std::move(shared)});
       ++next;
     }
 
@@ -156,6 +221,7 @@ void RunInWorkers(const std::vector<std::size_t>& jobs, int workers, double time
       polled.push_back({worker.fd, POLLIN, 0});
       nearest = std::min(nearest, worker.deadline);
     }
+    if (step_limited) nearest = std::min(nearest, Clock::now() + step_poll);
     const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(nearest - Clock::now());
     const int wait_ms = static_cast<int>(std::clamp<std::int64_t>(wait.count() + 1, 0, 60'000));
     const int ready = poll(polled.data(), polled.size(), wait_ms);
@@ -186,7 +252,7 @@ void RunInWorkers(const std::vector<std::size_t>& jobs, int workers, double time
           if (!worker.message.empty()) reason += ": " + worker.message;
           end = {WorkerEnd::Kind::kCrashed, reason};
         }
-        finish(slot, end);
+        finish(slot, WithPhase(end, *worker.shared.phase));
       } else if (Clock::now() >= worker.deadline) {
         kill(worker.pid, SIGKILL);
         int status = 0;
@@ -194,7 +260,23 @@ void RunInWorkers(const std::vector<std::size_t>& jobs, int workers, double time
         char text[128];
         std::snprintf(text, sizeof text, "the route exceeded its wall-clock limit of %g s",
                       timeout_s);
-        finish(slot, {WorkerEnd::Kind::kTimedOut, text});
+        finish(slot, WithPhase({WorkerEnd::Kind::kTimedOut, text}, *worker.shared.phase));
+      } else if (step_limited &&
+                 worker.shared.phase->phase.load() == static_cast<int>(WorkerPhase::kPlannerStep)) {
+        const Clock::time_point since(Clock::duration(worker.shared.phase->since_ns.load()));
+        if (Clock::now() - since <= step_limit) continue;
+        kill(worker.pid, SIGKILL);
+        int status = 0;
+        WaitFor(worker.pid, &status);
+        const WorkerEnd end = WithPhase({WorkerEnd::Kind::kStepTimedOut, ""}, *worker.shared.phase);
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "the planner's step at tick %lld exceeded its limit of %g s "
+                      "(LOOPBENCH_AGENT_STEP_TIMEOUT)",
+                      end.tick, step_timeout_s);
+        WorkerEnd timed_out = end;
+        timed_out.message = text;
+        finish(slot, timed_out);
       }
     }
   }

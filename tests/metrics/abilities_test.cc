@@ -3,7 +3,11 @@
 #include "loopbench/metrics/abilities.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +109,34 @@ TEST(Bench2DriveZoo, UniADBaseAbilitiesAndEfficiency) {
   EXPECT_FALSE(summary.abilities.at(Ability::kTrafficSigns).value);
   EXPECT_FALSE(summary.abilities.mean);
   EXPECT_FALSE(summary.comfort);
+}
+
+/// The number after `"key": ` in a JSON text (Python writes the shortest round-trip digits).
+double StoredNumber(const fs::path& file, const std::string& key) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const std::size_t at = text.find("\"" + key + "\": ");
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + key.size() + 4, nullptr);
+}
+
+// merge_route_json.py adds score_composed in its checkpoints' order (bench2drive220.xml's, by
+// route number) before it sorts the records: the same order gives the stored float exactly,
+// the merged file's own (descending) order does not.
+TEST(Bench2DriveZoo, UniADBaseDrivingScoreToTheLastDigit) {
+  const fs::path file = kZoo / "UniAD-Base.json";
+  if (!fs::exists(file)) GTEST_SKIP() << "no Bench2DriveZoo results at " << file;
+  const double stored_ds = StoredNumber(file, "driving score");
+  const double stored_sr = StoredNumber(file, "success rate");
+  const RunResults run = LoadRun(file, ComfortMode::kBench2Drive);
+  const SuiteSummary summary = Summarise(run.records, run.route_count);
+  EXPECT_EQ(summary.driving_score, stored_ds);
+  EXPECT_EQ(summary.success_rate, stored_sr);
+  double file_order = 0.0;
+  for (const RouteRecord& record : run.records) file_order += record.score_composed;
+  EXPECT_NE(file_order / kBench2DriveRouteCount, stored_ds);
 }
 
 TEST(Bench2DriveZoo, VadEfficiency) {

@@ -163,7 +163,11 @@ TEST_F(ResultsIo, MergedSortsByRouteIdDescendingAndDropsIndex) {
   const std::vector<RouteRecord> read = ReadRecords(dir_ / "merged.json");
   ASSERT_EQ(read.size(), 3u);
   EXPECT_EQ(read[0].route_id, "RouteScenario_7_rep0");
-  EXPECT_EQ(read[0].index, 0);  // merged files have no index: the position in the file
+  // Merged files have no index: ReadRecords ranks by route number (3, 7, 12), the order of the
+  // checkpoints the merge read.
+  EXPECT_EQ(read[0].index, 1);
+  EXPECT_EQ(read[1].index, 0);
+  EXPECT_EQ(read[2].index, 2);
 }
 
 /// A one-record merged file with `replace` substituted for `original` in its text.

@@ -36,6 +36,59 @@ TEST(YieldToEmergencyVehicle, EgoStillAheadWhenTheTestEndsFails) {
   EXPECT_DOUBLE_EQ(passed.score_penalty, 1.0);
 }
 
+/// Ticks 1..`ticks` of an ego at 5 m/s from x = 10, with a running yield test whose emergency
+/// vehicle is `gap(k)` metres behind the ego on tick k (negative: ahead). The tick limit is
+/// `max_ticks`.
+RouteRecord RunningYieldTest(int ticks, Tick max_ticks, double (*gap)(int)) {
+  CriteriaParams params;
+  params.max_ticks = max_ticks;
+  RouteEvaluator evaluator(StraightHeader(200.0), params);
+  for (int k = 1; k <= ticks; ++k) {
+    const double x = 10.0 + 0.25 * k;
+    TickRecord tick = MakeTick(k, x, 0.0, 5.0);
+    tick.emergency_vehicles_active.push_back({ActorId{9}, Pose2{{x - gap(k), 0.0}, 0.0}});
+    evaluator.Update(tick);
+  }
+  return evaluator.Finish();
+}
+
+// The route ends (here at the tick limit) while the scenario still runs: Bench2Drive terminates
+// the test then, and the ego is still ahead of the emergency vehicle.
+TEST(YieldToEmergencyVehicle, StillRunningWhenTheRouteEndsIsJudgedThen) {
+  const RouteRecord record = RunningYieldTest(5, 4, [](int) { return 8.0; });
+  EXPECT_EQ(record.status, "Failed - TickRuntime");
+  EXPECT_EQ(record.infractions.at("yield_emergency_vehicle_infractions"),
+            std::vector<std::string>{"Agent failed to yield to an emergency vehicle"});
+  EXPECT_DOUBLE_EQ(record.score_penalty, 0.7);
+}
+
+// Only the last update counts: behind the ego until tick 4, past it on tick 5 (the end).
+TEST(YieldToEmergencyVehicle, PassedOnTheLastTickIsNoInfraction) {
+  const RouteRecord record = RunningYieldTest(5, 4, [](int k) { return k < 5 ? 8.0 : -1.0; });
+  EXPECT_EQ(record.status, "Failed - TickRuntime");
+  EXPECT_TRUE(record.infractions.at("yield_emergency_vehicle_infractions").empty());
+  EXPECT_DOUBLE_EQ(record.score_penalty, 1.0);
+}
+
+// Ticks after the route ended change nothing: the test was judged on the end tick.
+TEST(YieldToEmergencyVehicle, TicksAfterTheEndAreIgnored) {
+  const RouteRecord record = RunningYieldTest(8, 4, [](int k) { return k <= 5 ? 8.0 : -1.0; });
+  EXPECT_EQ(record.infractions.at("yield_emergency_vehicle_infractions").size(), 1u);
+}
+
+// A test that ended with its scenario on tick 2 and no longer runs is not judged again.
+TEST(YieldToEmergencyVehicle, AnEndedTestIsNotJudgedTwice) {
+  RouteEvaluator evaluator(StraightHeader(100.0));
+  TickRecord first = MakeTick(1, 10.0, 0.0, 5.0);
+  first.emergency_vehicles_active.push_back({ActorId{9}, Pose2{{0.0, 0.0}, 0.0}});
+  evaluator.Update(first);
+  TickRecord second = MakeTick(2, 10.25, 0.0, 5.0);
+  second.emergency_vehicle_checks.push_back({ActorId{9}, Pose2{{0.0, 0.0}, 0.0}});
+  evaluator.Update(second);
+  evaluator.Update(MakeTick(3, 10.5, 0.0, 5.0));
+  EXPECT_EQ(evaluator.Finish().infractions.at("yield_emergency_vehicle_infractions").size(), 1u);
+}
+
 TEST(ScenarioTimeout, EachExpiredTimeoutIsPenalised) {
   RouteEvaluator evaluator(StraightHeader(100.0));
   TickRecord tick = MakeTick(1, 10.0, 0.0, 5.0);

@@ -1,7 +1,11 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
+#include <filesystem>
+#include <vector>
+
 #include <gtest/gtest.h>
 
+#include "loopbench/metrics/results_io.h"
 #include "loopbench/metrics/route_record.h"
 #include "loopbench/metrics/tables.h"
 
@@ -43,6 +47,43 @@ TEST(Summarise, DividesByTheRouteCount) {
   EXPECT_DOUBLE_EQ(summary.mean_infraction_score, 0.75);
   EXPECT_EQ(summary.route_count, 4);
   EXPECT_EQ(summary.evaluated, 2);
+}
+
+// merge_route_json.py adds in checkpoint order with plain float additions; 0.1 + 0.2 + 0.3
+// differs from 0.3 + 0.2 + 0.1 in the last bit, so the order shows.
+TEST(Summarise, AddsInCheckpointOrder) {
+  std::vector<RouteRecord> records = {Record("RouteScenario_3_rep0", "Completed", 0.3, 1.0),
+                                      Record("RouteScenario_2_rep0", "Completed", 0.2, 1.0),
+                                      Record("RouteScenario_1_rep0", "Completed", 0.1, 1.0)};
+  records[0].index = 2;
+  records[1].index = 1;
+  records[2].index = 0;
+  ASSERT_NE((0.1 + 0.2) + 0.3, (0.3 + 0.2) + 0.1);
+  EXPECT_EQ(Summarise(records, 3).driving_score, ((0.1 + 0.2) + 0.3) / 3);
+}
+
+// A merged file drops `index` and sorts by route_id descending as strings; reading it ranks the
+// records by route number and repetition again, and its "driving score" is the checkpoint-order
+// sum.
+TEST(Summarise, MergedFileKeepsTheCheckpointSum) {
+  std::vector<RouteRecord> records = {Record("RouteScenario_9_rep0", "Completed", 0.1, 1.0),
+                                      Record("RouteScenario_10_rep0", "Completed", 0.2, 1.0),
+                                      Record("RouteScenario_10_rep1", "Completed", 0.3, 1.0)};
+  for (int i = 0; i < 3; ++i) records[static_cast<std::size_t>(i)].index = i;
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "loopbench_summary_merged_test.json";
+  WriteMerged(file, records, 3);
+  const std::vector<RouteRecord> read = ReadRecords(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(read.size(), 3u);
+  // The file holds them as strings sort descending: 9, 10_rep1, 10_rep0.
+  EXPECT_EQ(read[0].route_id, "RouteScenario_9_rep0");
+  EXPECT_EQ(read[0].index, 0);
+  EXPECT_EQ(read[1].route_id, "RouteScenario_10_rep1");
+  EXPECT_EQ(read[1].index, 2);
+  EXPECT_EQ(read[2].route_id, "RouteScenario_10_rep0");
+  EXPECT_EQ(read[2].index, 1);
+  EXPECT_EQ(Summarise(read, 3).driving_score, ((0.1 + 0.2) + 0.3) / 3);
 }
 
 TEST(Summarise, NoRecords) {

@@ -124,13 +124,45 @@ TEST_F(TraceIo, RefusesTruncatedWrongMagicAndOtherVersions) {
   EXPECT_THROW(ReadTrace(write("half.trace", bytes.substr(0, bytes.size() / 2))), InputError);
   EXPECT_THROW(ReadTrace(write("magic.trace", "NOTATRACE" + bytes.substr(9))), InputError);
   std::string newer = bytes;
-  newer[8] = 2;  // the version follows the 8-byte magic
+  newer[8] = 3;  // the version follows the 8-byte magic
   try {
-    ReadTrace(write("v2.trace", newer));
-    FAIL() << "version 2 was accepted";
+    ReadTrace(write("v3.trace", newer));
+    FAIL() << "version 3 was accepted";
   } catch (const InputError& error) {
-    EXPECT_NE(error.reason().find("version 2"), std::string::npos) << error.what();
+    EXPECT_NE(error.reason().find("version 3"), std::string::npos) << error.what();
   }
+}
+
+// Version 2 ends each tick with its running yield tests; a version-1 file (the same without
+// them) is still read, with none.
+TEST_F(TraceIo, RunningYieldTestsRoundTripAndVersionOneIsStillRead) {
+  Trace trace{testing::StraightHeader(100.0), {testing::MakeTick(1, 10.0, 0.0, 5.0)}};
+  trace.ticks[0].emergency_vehicles_active.push_back({ActorId{4}, Pose2{{2.0, 0.5}, 0.25}});
+  WriteTrace(dir_ / "v2.trace", trace, {"RouteScenario_1_rep0", "bench2drive", "", 7});
+  TraceFileInfo info;
+  const Trace read = ReadTrace(dir_ / "v2.trace", &info);
+  EXPECT_EQ(info.format_version, kTraceFormatVersion);
+  ASSERT_EQ(read.ticks[0].emergency_vehicles_active.size(), 1u);
+  EXPECT_EQ(read.ticks[0].emergency_vehicles_active[0].vehicle, ActorId{4});
+  EXPECT_EQ(read.ticks[0].emergency_vehicles_active[0].pose, (Pose2{{2.0, 0.5}, 0.25}));
+
+  trace.ticks[0].emergency_vehicles_active.clear();
+  WriteTrace(dir_ / "none.trace", trace, {"RouteScenario_1_rep0", "bench2drive", "", 7});
+  std::ifstream in(dir_ / "none.trace", std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string old_bytes = buffer.str();
+  old_bytes[8] = 1;
+  old_bytes.resize(old_bytes.size() - 4);  // the last tick's (empty) running-test count
+  {
+    std::ofstream out(dir_ / "v1.trace", std::ios::binary);
+    out << old_bytes;
+  }
+  const Trace old_trace = ReadTrace(dir_ / "v1.trace", &info);
+  EXPECT_EQ(info.format_version, 1u);
+  ASSERT_EQ(old_trace.ticks.size(), 1u);
+  EXPECT_TRUE(old_trace.ticks[0].emergency_vehicles_active.empty());
+  EXPECT_EQ(old_trace.ticks[0].ego.pose, trace.ticks[0].ego.pose);
 }
 
 }  // namespace

@@ -158,7 +158,8 @@ TEST_F(ParallelRunTest, AWorkerKilledMidRouteCostsOnlyThatRoute) {
   const RunSummary run = RunSuite(options, [&](const std::string& line) { lines.push_back(line); });
 
   ASSERT_EQ(run.records.size(), 3u);
-  EXPECT_EQ(run.records[1].status, "Failed - Simulation crashed");
+  // Killed while the planner was stepping: the planner's fault.
+  EXPECT_EQ(run.records[1].status, "Failed - Agent crashed");
   EXPECT_EQ(run.records[1].score_composed, 0.0);
   EXPECT_EQ(run.records[0].score_composed, 100.0);
   EXPECT_EQ(run.records[2].score_composed, 100.0);
@@ -168,12 +169,27 @@ TEST_F(ParallelRunTest, AWorkerKilledMidRouteCostsOnlyThatRoute) {
   EXPECT_TRUE(reason_seen);
   const auto checkpoint = metrics::ReadRecords(Dir("killed_worker") / "checkpoint.json");
   ASSERT_EQ(checkpoint.size(), 3u);
-  EXPECT_EQ(checkpoint[1].status, "Failed - Simulation crashed");
-  EXPECT_NE(ReadFile(Dir("killed_worker") / "routes" / "left.json").find("Simulation crashed"),
+  EXPECT_EQ(checkpoint[1].status, "Failed - Agent crashed");
+  EXPECT_NE(ReadFile(Dir("killed_worker") / "routes" / "left.json").find("Agent crashed"),
             std::string::npos);
   // The other routes are the reference's, byte for byte.
   EXPECT_EQ(ReadFile(Dir("killed_worker") / "routes" / "east.json"),
             ReadFile(Dir("reference") / "routes" / "east.json"));
+}
+
+// Killed outside the planner (here while the worker sets the route up): the harness's fault.
+TEST_F(ParallelRunTest, AWorkerKilledOutsideThePlannerIsASimulationCrash) {
+  RunOptions options = Options("killed_outside");
+  options.workers = 2;
+  options.make_planner = [](const std::string& route_id) -> std::unique_ptr<agents::Planner> {
+    if (route_id == "RouteScenario_left_rep0") raise(SIGKILL);
+    return agents::MakePlanner("expert");
+  };
+  const RunSummary run = RunSuite(options);
+  ASSERT_EQ(run.records.size(), 3u);
+  EXPECT_EQ(run.records[1].status, "Failed - Simulation crashed");
+  EXPECT_EQ(run.records[0].score_composed, 100.0);
+  EXPECT_EQ(run.records[2].score_composed, 100.0);
 }
 
 TEST_F(ParallelRunTest, AStuckRouteEndsAtItsWallClockLimit) {

@@ -28,7 +28,7 @@ struct LaneFacts {
   std::vector<Vec2> lookahead;
 };
 
-/// A YieldToEmergencyVehicleTest that ends this tick: the emergency vehicle's pose then.
+/// An emergency vehicle of a YieldToEmergencyVehicleTest and its pose this tick.
 struct EmergencyVehicleCheck {
   ActorId vehicle;
   Pose2 pose;
@@ -49,6 +49,9 @@ struct TickRecord {
   bool wrong_direction_test_active{true};
   int scenario_timeouts{0};  ///< Scenario timeouts (ScenarioTimeoutTest) that expired this tick.
   std::vector<EmergencyVehicleCheck> emergency_vehicle_checks;  ///< Yield tests ending now.
+  /// Yield tests still running after this tick (their scenario triggered and not ended). The
+  /// criterion judges these too when the route ends, as Bench2Drive terminates every criterion.
+  std::vector<EmergencyVehicleCheck> emergency_vehicles_active;
 };
 
 /// A stop sign as RunningStopTest sees it: its trigger volume, tested axis-aligned as CARLA does.

@@ -24,6 +24,9 @@ inline constexpr const char* kStatusScenarioRefused = "Failed - Scenario refused
 /// One route's result, as Bench2Drive's checkpoint record holds it.
 struct RouteRecord {
   std::string route_id;  ///< e.g. "RouteScenario_1711_rep0".
+  /// Position in the run's checkpoint (route order x repetitions). A merged file drops it:
+  /// ReadRecords then ranks the records by route number and repetition, the order of every
+  /// Bench2Drive route file.
   int index{0};
   std::string status;          ///< "Completed", "Perfect", "Failed - Agent got blocked", ...
   double score_route{0.0};     ///< Route completion, 0-100.
@@ -53,7 +56,11 @@ struct SuiteSummary {
 /// True when the record counts as a success in Bench2Drive's SR.
 bool IsSuccess(const RouteRecord& record);
 
-/// DS and SR over `route_count` routes (missing records count 0).
+/// The records in the order Bench2Drive's merge_route_json.py adds them up: its checkpoints'
+/// record order, which is ascending `index` (stable for equal indices).
+std::vector<const RouteRecord*> MergeOrder(const std::vector<RouteRecord>& records);
+
+/// DS and SR over `route_count` routes (missing records count 0), summed in MergeOrder.
 SuiteSummary Summarise(const std::vector<RouteRecord>& records, int route_count);
 
 }  // namespace loopbench::metrics

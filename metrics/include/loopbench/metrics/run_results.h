@@ -47,6 +47,19 @@ struct Bench2DriveSummary {
 
 Bench2DriveSummary SummariseBench2Drive(const RunResults& run, ComfortMode mode);
 
+/// The files WriteSummaryFiles wrote and what they hold.
+struct SummaryFiles {
+  Bench2DriveSummary summary;
+  std::filesystem::path ability;             ///< <stem>_ability.json
+  std::filesystem::path efficiency_comfort;  ///< <stem>_efficiency_comfort.json
+};
+
+/// Writes a results folder's summary files next to its merged.json (checkpoint.json when there
+/// is none; <stem> is that file's stem): <stem>_ability.json, named and shaped as Bench2Drive's
+/// tools/ability_benchmark.py writes it, and <stem>_efficiency_comfort.json (loopbench's own:
+/// Bench2Drive's efficiency script only prints) with the comfort mode. Same run, same bytes.
+SummaryFiles WriteSummaryFiles(const RunResults& run, ComfortMode mode);
+
 /// DOS's figures for one type (records whose scenario_name starts with "DOS_0k").
 struct DosTypeScore {
   int routes{0};

@@ -19,10 +19,15 @@ struct TraceFileInfo {
   std::string profile{"bench2drive"};  ///< CriteriaParams profile the route was scored with.
   std::string status_override;  ///< A harness status (e.g. "Failed - Agent crashed"), or empty.
   std::uint64_t seed{0};        ///< The episode seed.
+  /// The format version the file was written in (ReadTrace, ReadTraceInfo).
+  std::uint32_t format_version{0};
 };
 
-/// Version of the binary trace format WriteTrace writes; ReadTrace reads this one only.
-inline constexpr std::uint32_t kTraceFormatVersion = 1;
+/// Version of the binary trace format WriteTrace writes. Version 2 added each tick's running
+/// yield tests (TickRecord::emergency_vehicles_active); ReadTrace reads 1 (none) and 2.
+inline constexpr std::uint32_t kTraceFormatVersion = 2;
+/// The oldest version ReadTrace still reads.
+inline constexpr std::uint32_t kOldestTraceFormatVersion = 1;
 
 /// Writes `trace` as loopbench's binary trace file: the 8 bytes "LBTRACE\n", the format version
 /// (uint32), then every field little-endian, doubles bit-exact, so a re-score reproduces the
