@@ -108,6 +108,11 @@ def dos01(rng, i):
     # on town01_grid and town05_parking the truck lane borders the narrow sidewalk, so its near
     # corner hides all of it from the ego lane.
     layouts = [l for l in layouts if dos01_walker_lateral(l[1], l[2], l[3], l[5], 15.25) is not None]
+    # Two in five cases of each two-lane-hop town: on town08 the walker crosses a whole lane
+    # more (D = 11.25 m) and reaches the ego's lane only after an ego that accelerates from
+    # the route start has passed, so only town04's bike-lane layout keeps lane-follow blind
+    # and hit. Order: town08 middle lane, town04, town08 inner lane, town08 middle, town04.
+    layouts = [layouts[0], layouts[2], layouts[1], layouts[0], layouts[2]]
     town, ego, truck, walker, hops, half, text = layouts[i % len(layouts)]
     approach = "NESW"[(i // len(layouts)) % 4] if town not in ("town04_arterial", "town05_parking") \
         else "EW"[(i // len(layouts)) % 2]

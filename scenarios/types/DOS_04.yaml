@@ -19,6 +19,7 @@ parameters:
   conflict_x: {default: 0, unit: m}
   conflict_y: {default: 0, unit: m}
   runner_coast_speed: {default: 8.0, unit: m/s}
+  runner_sync_end: {default: 1.0, unit: m}  # DOS: 6 (see the behaviour)
 points:
   conflict: {at: [$conflict_x, $conflict_y]}
 actors:
@@ -37,7 +38,10 @@ behaviour:
     - sequence: [{drive: {actor: truck4, speed: $truck_speed, distance: $truck_drive, ignore_lights: true}}, {stop: truck4}]
     - sequence:
         - race:
-            - sync_arrival: {actor: runner, actor_target: conflict, ego_target: conflict, end_distance: 6}
+            # DOS ends the synchronisation 6 m short of C and then coasts (throttle 0) at about
+            # the synchronised speed, reaching C with the ego; keep_velocity holds a fixed
+            # speed instead, so the runner stays synchronised until 1 m short of C.
+            - sync_arrival: {actor: runner, actor_target: conflict, ego_target: conflict, end_distance: $runner_sync_end}
             - wait: {time: 15}
         # DOS coasts on (throttle 0 above 2 m/s); here a constant coasting speed.
         - keep_velocity: {actor: runner, speed: $runner_coast_speed, distance: 40}

@@ -73,7 +73,8 @@ TEST(DosTrigger, ParkedCarsWalkerStartsAtTimeToArrivalOfTheFormula) {
     const char* file;
     int lane_hops;
   };
-  // Case 1: town08, trucks in the right lane, sidewalk next (1 hop); case 2: inner lane (2 hops).
+  // Case 1: town08, trucks in the right lane, sidewalk next (1 hop); case 2: town04, trucks in
+  // the right lane, a bike lane before the sidewalk (2 hops).
   for (const Case c : {Case{"dos100/DOS_01_1.yaml", 1}, Case{"dos100/DOS_01_2.yaml", 2}}) {
     for (const double speed : {3.0, 4.0}) {  // slow enough that T is outside the threshold
       ScenarioRun run(kSuites / c.file);
