@@ -1,7 +1,7 @@
 # routes: road networks (SUMO .net.xml), spatial queries, route files, route planning, towns.
 loopbench_add_module(routes
   SOURCES src/road_network.cc src/route_file.cc src/route_planner.cc src/route_stop_lines.cc src/towns.cc src/xml_input.cc
-    src/import_town.cc
+    src/import_town.cc src/route_scenarios.cc
   PUBLIC_DEPS loopbench::common
   PRIVATE_DEPS pugixml::pugixml)
 add_subdirectory(towns)

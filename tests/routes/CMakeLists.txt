@@ -15,3 +15,8 @@ loopbench_add_test(routes_real_towns_report
   SOURCES real_towns_report_test.cc
   DEPS loopbench::routes
   LABEL long)
+# The <scenario> elements of route files (a written file and ../shared/data's bench2drive220.xml).
+loopbench_add_test(routes_scenarios_real_test
+  SOURCES route_scenarios_real_test.cc
+  DEPS loopbench::routes
+  LABEL unit)
