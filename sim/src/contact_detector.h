@@ -10,6 +10,11 @@
 
 namespace loopbench::sim {
 
+// The public sim::Footprint (line_of_sight.h) is another type: this one lives in an inline
+// namespace so that the two never share a mangled name (std::vector<Footprint> code of one
+// was linked into the other and corrupted memory).
+inline namespace contact {
+
 /// A box footprint handed to the contact detector: centre pose and size, metres.
 struct Footprint {
   ActorId id;  ///< Null for the ego.
@@ -18,6 +23,8 @@ struct Footprint {
   double length{0.0};
   double width{0.0};
 };
+
+}  // namespace contact
 
 /// Finds the overlaps of the ego with other actors that began since the last Update. The only
 /// place that knows Box2D. Not thread-safe.
