@@ -64,10 +64,13 @@ render::SceneSnapshot BusyJunction() {
     const Lane& lane = lanes[i % 8];
     const double along =
         200.0 + (i / 8 % 2 == 0 ? -1.0 : 1.0) * (14.0 + 9.0 * (i / 16) + random.Uniform(0.0, 4.0));
+    const Vec2 at = lane.along_y ? Vec2{lane.offset, along} : Vec2{along, lane.offset};
+    // None where the ego stands (one of the 40 used to sit on it, filling CAM_FRONT's lower half).
+    if (Distance(at, snapshot.ego.pose.position) < 8.0) continue;
     ActorView actor;
     actor.id = {id++};
     actor.kind = ActorKind::kVehicle;
-    actor.pose = {lane.along_y ? Vec2{lane.offset, along} : Vec2{along, lane.offset}, lane.heading};
+    actor.pose = {at, lane.heading};
     if (i % 13 == 5) {
       actor.length = 12.0;
       actor.width = 2.5;
@@ -112,14 +115,14 @@ std::vector<CameraSpec> Rig(int width, int height, bool extras) {
   return rig;
 }
 
+// Median process CPU time (both llvmpipe threads, as the benchmark itself measures) of `runs`
+// calls, ms: on a shared machine wall time would count other people's work.
 double MillisecondsPer(int runs, auto&& work) {
   std::vector<double> times;
   for (int i = 0; i < runs; ++i) {
-    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t start = std::clock();
     work();
-    times.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
+    times.push_back(1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
@@ -127,11 +130,13 @@ double MillisecondsPer(int runs, auto&& work) {
 
 // One six-view frame set. Counters: the floor (median process CPU time of 15 bare clears with
 // read-back just before the timed loop) and the ratio to it of the median of 9 frame sets.
-void SixViews(benchmark::State& state, bool extras) {
+void SixViews(benchmark::State& state, bool extras, bool night = false) {
   render::CameraRenderer& renderer = Renderer();
   const std::vector<CameraSpec> rig =
       Rig(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), extras);
-  const render::SceneSnapshot snapshot = BusyJunction();
+  render::SceneSnapshot snapshot = BusyJunction();
+  // Bench2Drive's weather 19 (clear night): headlight and street-lamp pools drawn.
+  if (night) snapshot.weather = *render::Bench2DriveWeather(19);
   // Images are reused across frames, as a runner does (Render's buffer-reusing overload).
   std::vector<CameraImage> images;
   renderer.Render(snapshot, rig, images);  // warm: buffers, shaders
@@ -156,6 +161,12 @@ BENCHMARK(BM_SixViews)
 
 void BM_SixViewsDepthSemantic(benchmark::State& state) { SixViews(state, true); }
 BENCHMARK(BM_SixViewsDepthSemantic)
+    ->Args({1600, 900})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_SixViewsNight(benchmark::State& state) { SixViews(state, false, true); }
+BENCHMARK(BM_SixViewsNight)
     ->Args({1600, 900})
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);

@@ -145,6 +145,12 @@ void main() {
   v_semantic = a_semantic;
   vec3 albedo = a_colour.rgb;
   if (shading > 0.9) { v_colour = albedo; return; }
+  vec3 to_eye = u_eye - a_position;
+  float d = length(to_eye);
+  if (shading > 0.1 && shading < 0.15) {  // light thrown on the ground, added at night
+    v_colour = albedo * (u_night * exp(-u_fog_density * d));
+    return;
+  }
   vec3 c;
   if (shading > 0.2 && shading < 0.3) {
     c = albedo;
@@ -154,8 +160,6 @@ void main() {
     if (shading > 0.4 && shading < 0.6) c = mix(c, albedo, u_night);
     if (shading > 0.7) c = mix(c, vec3(0.95, 0.78, 0.45), u_night);
   }
-  vec3 to_eye = u_eye - a_position;
-  float d = length(to_eye);
   if (a_semantic == 1.0 || a_semantic == 24.0) {
     // Wet roads: darker, and they reflect the sky at grazing angles.
     float grazing = 1.0 - clamp(to_eye.z / max(d, 0.001), 0.0, 1.0);
@@ -171,8 +175,11 @@ in vec3 v_colour;
 flat in float v_semantic;
 uniform int u_semantic;
 out vec4 frag;
+// Written as B, G, R into the RGBA8 buffer, so that reading it back as GL_RGBA (Mesa's memcpy
+// path) gives CARLA's BGRA bytes. Alpha carries the semantic id when semantics are asked for
+// (split off after read-back: no second pass), else 1.
 void main() {
-  frag = u_semantic != 0 ? vec4(v_semantic / 255.0, 0.0, 0.0, 1.0) : vec4(v_colour, 1.0);
+  frag = vec4(v_colour.bgr, u_semantic != 0 ? v_semantic / 255.0 : 1.0);
 }
 )";
 
@@ -219,8 +226,13 @@ struct CameraRenderer::Impl {
   GLuint program{0};
   GLuint static_vao{0}, static_vbo{0};
   GLuint dynamic_vao{0}, dynamic_vbo{0};
-  GLuint framebuffer{0}, colour_buffer{0}, depth_buffer{0};
-  int fb_width{0}, fb_height{0};
+  // One framebuffer per image size in use: a viewport that fills its framebuffer is cleared by
+  // llvmpipe's fast tile clear, a smaller one by drawing a quad.
+  struct Target {
+    int width{0}, height{0};
+    GLuint framebuffer{0}, colour{0}, depth{0};
+  };
+  std::vector<Target> targets;
   detail::StaticScene scene;
   detail::DynamicScene dynamic;
   std::vector<detail::Vertex> sky;
@@ -242,24 +254,30 @@ struct CameraRenderer::Impl {
     }
   }
 
-  void EnsureFramebuffer(int width, int height) {
-    if (width <= fb_width && height <= fb_height) return;
-    fb_width = std::max(width, fb_width);
-    fb_height = std::max(height, fb_height);
-    if (framebuffer == 0) glGenFramebuffers(1, &framebuffer);
-    if (colour_buffer == 0) glGenRenderbuffers(1, &colour_buffer);
-    if (depth_buffer == 0) glGenRenderbuffers(1, &depth_buffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_buffer);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, fb_width, fb_height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_buffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, fb_width, fb_height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+  // Binds the framebuffer of exactly width x height, made on first use.
+  void BindTarget(int width, int height) {
+    for (const Target& target : targets) {
+      if (target.width == width && target.height == height) {
+        glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+        return;
+      }
+    }
+    Target target{width, height, 0, 0, 0};
+    glGenFramebuffers(1, &target.framebuffer);
+    glGenRenderbuffers(1, &target.colour);
+    glGenRenderbuffers(1, &target.depth);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, target.colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target.colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, target.depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target.depth);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      GlFailure("the " + std::to_string(fb_width) + "x" + std::to_string(fb_height) +
+      GlFailure("the " + std::to_string(width) + "x" + std::to_string(height) +
                 " framebuffer is incomplete");
     }
+    targets.push_back(target);
   }
 
   void SetLighting(const detail::Lighting& light) {
@@ -313,19 +331,37 @@ struct CameraRenderer::Impl {
 
   // Draws the visible objects and tiles, nearest first so that the depth test rejects most
   // hidden fragments before shading.
-  void DrawScene(const View& view, std::size_t sky_first, bool with_sky) {
+  void DrawScene(const View& view, std::size_t sky_first, bool with_sky, bool lights) {
+    glEnable(GL_CULL_FACE);  // every scene triangle is wound to face out (OrientTriangles)
     glBindVertexArray(dynamic_vao);
     DrawRanges(view, dynamic.objects, options.max_view_distance);
     glBindVertexArray(static_vao);
     DrawRanges(view, scene.detail_tiles, options.detail_distance);
     DrawRanges(view, scene.tiles, options.max_view_distance);
+    if (lights) {
+      // Pools of light, added onto what is drawn: no depth, no semantic id (alpha) written.
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE);
+      glDepthMask(GL_FALSE);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+      DrawRanges(view, scene.light_tiles, options.detail_distance);
+      glBindVertexArray(dynamic_vao);
+      DrawRanges(view, dynamic.lights, options.detail_distance);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+    }
+    glDisable(GL_CULL_FACE);
     if (with_sky) {
       glBindVertexArray(dynamic_vao);
       glDrawArrays(GL_TRIANGLES, static_cast<GLint>(sky_first), static_cast<GLsizei>(sky.size()));
       if (dynamic.rain.count > 0) {
+        // Rain writes neither depth nor the semantic id in alpha.
         glDepthMask(GL_FALSE);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(dynamic.rain.first),
                      static_cast<GLsizei>(dynamic.rain.count));
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_TRUE);
       }
     }
@@ -349,11 +385,14 @@ struct CameraRenderer::Impl {
     }
   }
 
-  // Camera c's colour, into its image or (RenderInto) into colour_targets[c].
-  void ReadColour(CameraImage& image, std::size_t c) {
-    void* out = colour_targets.empty() ? static_cast<void*>(image.bgra.data())
-                                       : static_cast<void*>(colour_targets[c].data());
-    glReadPixels(0, 0, image.width, image.height, GL_BGRA, GL_UNSIGNED_BYTE, out);
+  // Camera c's colour, into its image or (RenderInto) into colour_targets[c]: BGRA bytes (the
+  // shader writes them swizzled, see kFragmentShader), alpha as written.
+  std::uint8_t* ReadColour(CameraImage& image, std::size_t c) {
+    std::uint8_t* out = colour_targets.empty()
+                            ? image.bgra.data()
+                            : reinterpret_cast<std::uint8_t*>(colour_targets[c].data());
+    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    return out;
   }
 };
 
@@ -456,12 +495,6 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
   CheckRig(rig, impl_->options);
   Impl& m = *impl_;
   m.MakeCurrent();
-  int width = 0, height = 0;
-  for (const CameraSpec& camera : rig) {
-    width = std::max(width, camera.width);
-    height = std::max(height, camera.height);
-  }
-  m.EnsureFramebuffer(width, height);
 
   // Per-frame geometry: objects, then the sky around the ego, in one stream buffer.
   detail::BuildDynamicScene(snapshot, m.dynamic);
@@ -476,12 +509,12 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
                m.dynamic.vertices.data(), GL_STREAM_DRAW);
 
   const detail::Lighting light = detail::LightingFor(snapshot.weather);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.framebuffer);
   glUseProgram(m.program);
   m.SetLighting(light);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  glDisable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CW);  // the projection flips rows, which turns counter-clockwise into clockwise
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);
   glEnable(GL_SCISSOR_TEST);
@@ -492,16 +525,26 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
     CameraImage& image = images[c];
     m.Start(camera, image);
     const View view = MakeView(snapshot.ego, camera);
+    m.BindTarget(camera.width, camera.height);
     glViewport(0, 0, camera.width, camera.height);
-    glScissor(0, 0, camera.width, camera.height);  // glClear ignores the viewport
+    glScissor(0, 0, camera.width, camera.height);
     m.SetView(view);
-    glUniform1i(m.u.semantic, 0);
-    glClearColor(light.fog_colour[0], light.fog_colour[1], light.fog_colour[2], 1.0f);
+    glUniform1i(m.u.semantic, camera.semantic ? 1 : 0);
+    const float sky_id = static_cast<float>(SemanticClass::kSky) / 255.0f;
+    glClearColor(light.fog_colour[2], light.fog_colour[1], light.fog_colour[0],
+                 camera.semantic ? sky_id : 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    m.DrawScene(view, sky_first, true);
-    m.ReadColour(image, c);
+    m.DrawScene(view, sky_first, true, light.night > 0.3f);
+    std::uint8_t* bgra = m.ReadColour(image, c);
     const std::size_t pixels =
         static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
+    if (camera.semantic) {
+      image.semantic.resize(pixels);
+      for (std::size_t i = 0; i < pixels; ++i) {
+        image.semantic[i] = bgra[4 * i + 3];
+        bgra[4 * i + 3] = 255;
+      }
+    }
     if (camera.depth) {
       m.depth_scratch.resize(pixels);
       glReadPixels(0, 0, camera.width, camera.height, GL_DEPTH_COMPONENT, GL_FLOAT,
@@ -512,18 +555,6 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
         const double z = 2.0 * kFar * kNear / (kFar + kNear - ndc * (kFar - kNear));
         image.depth[i] = static_cast<float>(std::min(z, kFar));
       }
-    }
-    if (camera.semantic) {
-      glUniform1i(m.u.semantic, 1);
-      const float sky_id = static_cast<float>(SemanticClass::kSky) / 255.0f;
-      glClearColor(sky_id, 0.0f, 0.0f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      m.DrawScene(view, sky_first, false);
-      image.semantic.resize(pixels);
-      glPixelStorei(GL_PACK_ALIGNMENT, 1);
-      glReadPixels(0, 0, camera.width, camera.height, GL_RED, GL_UNSIGNED_BYTE,
-                   image.semantic.data());
-      glPixelStorei(GL_PACK_ALIGNMENT, 4);
     }
   }
   if (glGetError() != GL_NO_ERROR) GlFailure("a GL call failed while rendering");
@@ -558,18 +589,12 @@ void CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig,
   CheckRig(rig, impl_->options);
   Impl& m = *impl_;
   m.MakeCurrent();
-  int width = 0, height = 0;
-  for (const CameraSpec& camera : rig) {
-    width = std::max(width, camera.width);
-    height = std::max(height, camera.height);
-  }
-  m.EnsureFramebuffer(width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.framebuffer);
   glEnable(GL_SCISSOR_TEST);
   images.resize(rig.size());
   for (std::size_t c = 0; c < rig.size(); ++c) {
     const CameraSpec& camera = rig[c];
     m.Start(camera, images[c]);
+    m.BindTarget(camera.width, camera.height);
     glViewport(0, 0, camera.width, camera.height);
     glScissor(0, 0, camera.width, camera.height);
     glClearColor(0.5f, 0.6f, 0.7f, 1.0f);

@@ -255,7 +255,9 @@ void BuildSky(const WeatherParameters& weather, Point3 centre, std::vector<Verte
   const SkyColours sky = SkyFor(weather);
   constexpr int kSegments = 24;
   constexpr double kRadius = 800.0;
-  const double rings[] = {-20.0, 0.0, 4.0, 12.0, 25.0, 45.0, 70.0, 90.0};
+  // From just below the horizon up: lower down the ground hides the dome everywhere, and what
+  // it would not hide shows the clear colour (the fog colour), so its pixels are not spent.
+  const double rings[] = {-3.0, 0.0, 4.0, 12.0, 25.0, 45.0, 70.0, 90.0};
   auto colour_at = [&](double elevation) {
     if (elevation <= 0.0) return Times(sky.horizon, 0.85);
     return Mix(sky.horizon, sky.zenith, std::pow(std::sin(elevation * kDegree), 0.6));

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTileSize = 40.0;       // m, the static scene's culling unit.
-constexpr double kMaxSegment = 8.0;      // m, long edges are split (culling, per-vertex fog).
+constexpr double kMaxSegment = 16.0;     // m, long edges are split (culling, per-vertex fog).
 constexpr double kGroundMargin = 250.0;  // m of terrain around the network.
 constexpr double kGroundZ = -0.10;       // m, below the road so far depth cannot fight.
 constexpr double kMarkingZ = 0.03;       // m above the road.
@@ -24,6 +24,7 @@ constexpr double kKerbHeight = 0.15;     // m.
 constexpr double kLineWidth = 0.15;      // m, painted lines.
 constexpr double kDash = 3.0;            // m painted, then
 constexpr double kDashGap = 6.0;         // m not.
+constexpr int kBaysPerPane = 3;  // window bays glazed as one quad (a third of the triangles).
 
 // Materials, sRGB.
 constexpr Rgb kAsphalt{68, 68, 70};
@@ -196,9 +197,22 @@ Rgb Scaled(Rgb c, double f) {
   return {s(c.r), s(c.g), s(c.b)};
 }
 
+// A round pool of light on the ground: `colour` at the centre fading to nothing at `radius`.
+void LightPool(MeshBuilder& mesh, Vec2 centre, double radius, Rgb colour, double z) {
+  constexpr int kSides = 10;
+  for (int i = 0; i < kSides; ++i) {
+    const double a0 = 2.0 * kPi * i / kSides;
+    const double a1 = 2.0 * kPi * (i + 1) / kSides;
+    mesh.SetMaterial({0, 0, 0}, SemanticClass::kUnlabeled, Shading::kLightPool);
+    mesh.FadedTriangle(P(centre, z), colour, P(centre + UnitVector(a0) * radius, z),
+                       P(centre + UnitVector(a1) * radius, z));
+  }
+}
+
 // Layers: drawn in this order inside a tile, nearest-first for early depth rejection.
 // kDetail (windows, lamps) goes into separate tiles that are drawn only near the camera.
-enum Layer { kObjects, kMarkings, kSidewalks, kRoads, kGround, kDetail, kLayerCount };
+// kLight (the lamps' pools of light) goes into tiles drawn, blended, at night only.
+enum Layer { kObjects, kMarkings, kSidewalks, kRoads, kGround, kDetail, kLight, kLayerCount };
 
 class StaticBuilder {
  public:
@@ -442,20 +456,26 @@ class StaticBuilder {
                            {hw, hl + 0.03, {0, -1}, {1, 0}},
                            {hw, hl + 0.03, {0, 1}, {-1, 0}}};
     for (int floor = 0; floor < static_cast<int>(floors); ++floor) {
-      const double z0 = floor * 3.2 + 1.0;
-      const double z1 = z0 + 1.3;
+      // Panes as tall as 1.4 m windows in 2.4 m bays would have the same glass (and light at
+      // night): 1.3 m * 1.4 / 2.4.
+      const double z0 = floor * 3.2 + 1.3;
+      const double z1 = z0 + 0.76;
       for (const Face& face : faces) {
-        // 1.4 m windows in 2.4 m bays, centred on the face.
+        // 2.4 m bays centred on the face, glazed kBaysPerPane bays a pane.
         const int bays = static_cast<int>((2.0 * face.along - 1.0) / 2.4);
         const Vec2 c = face.normal * face.across;
-        for (int bay = 0; bay < bays; ++bay) {
-          const double centre = (bay - 0.5 * (bays - 1)) * 2.4;
+        for (int bay = 0; bay < bays; bay += kBaysPerPane) {
+          const int last = std::min(bay + kBaysPerPane, bays) - 1;
+          const double from = (bay - 0.5 * (bays - 1)) * 2.4 - 0.7;
+          const double to = (last - 0.5 * (bays - 1)) * 2.4 + 0.7;
           const bool lit = random_.Uniform(0.0, 1.0) < 0.4;
+          // One draw per bay as before, so that the town placed after the windows is unchanged.
+          for (int other = bay + 1; other <= last; ++other) (void)random_.Uniform(0.0, 1.0);
           mesh.SetMaterial(kGlass, SemanticClass::kBuilding,
                            lit ? Shading::kWindow : Shading::kLit);
-          const Vec2 a = pose.ToWorld(c + face.axis * (centre - 0.7));
-          const Vec2 b = pose.ToWorld(c + face.axis * (centre + 0.7));
-          mesh.Quad(P(a, z0), P(b, z0), P(b, z1), P(a, z1));
+          const Vec2 a = pose.ToWorld(c + face.axis * from);
+          const Vec2 b = pose.ToWorld(c + face.axis * to);
+          mesh.Quad(P(b, z0), P(a, z0), P(a, z1), P(b, z1));  // wound to face out
         }
       }
     }
@@ -494,6 +514,8 @@ class StaticBuilder {
           lamp.LocalBox(pole, 0.0, 0.8, 0.1, 1.6, 6.45, 6.55);
           lamp.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow);
           lamp.LocalBox(pole, 0.0, 1.45, 0.3, 0.6, 6.3, 6.45);
+          // Its pool of light, just above the sidewalk so that the kerb does not cut it.
+          LightPool(At(kLight), pole.ToWorld({0.0, 1.45}), 8.0, {72, 56, 34}, kKerbHeight + 0.02);
         }
       }
     }
@@ -548,7 +570,7 @@ class StaticBuilder {
     long current_x = 0, current_y = 0;
     bool open = false;
     for (const auto& [key, vertices] : buckets) {
-      if (key.layer == kDetail) continue;
+      if (key.layer == kDetail || key.layer == kLight) continue;
       if (!open || key.tx != current_x || key.ty != current_y) {
         scene.tiles.push_back({scene.vertices.size(), 0, {}});
         current_x = key.tx;
@@ -566,6 +588,13 @@ class StaticBuilder {
       for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
       scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
       scene.detail_tiles.push_back(tile);
+    }
+    for (const auto& [key, vertices] : buckets) {
+      if (key.layer != kLight) continue;
+      DrawRange tile{scene.vertices.size(), vertices.size(), {}};
+      for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
+      scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
+      scene.light_tiles.push_back(tile);
     }
     return scene;
   }
@@ -890,6 +919,22 @@ void Rain(const SceneSnapshot& snapshot, MeshBuilder& mesh) {
   }
 }
 
+// The pool of a vehicle's dipped headlights on the road ahead of `front` (the middle of its
+// front bumper): bright near, fading out 28 m on, widening from the car's width to 9 m.
+void HeadlightBeam(MeshBuilder& mesh, const Pose2& front, double width) {
+  constexpr Rgb kNear{60, 58, 50};
+  constexpr Rgb kMid{28, 27, 23};
+  constexpr double kZ = 0.05;  // above the markings
+  auto at = [&](double ahead, double half) { return P(front.ToWorld({ahead, half}), kZ); };
+  const double w0 = 0.5 * width, w1 = 2.4, w2 = 4.5;
+  mesh.SetMaterial(kMid, SemanticClass::kUnlabeled, Shading::kLightPool);
+  // Near part: kNear at the bumper to kMid 9 m on; far part: kMid to black 28 m on.
+  mesh.FadedQuad({at(1.0, -w0), at(9.0, -w1), at(9.0, w1), at(1.0, w0)},
+                 {kNear, kMid, kMid, kNear});
+  mesh.FadedQuad({at(9.0, -w1), at(28.0, -w2), at(28.0, w2), at(9.0, w1)},
+                 {kMid, Rgb{}, Rgb{}, kMid});
+}
+
 void CloseRange(DynamicScene& out, MeshBuilder& mesh, std::size_t first) {
   DrawRange range{first, mesh.vertices().size() - first, {}};
   for (std::size_t i = first; i < mesh.vertices().size(); ++i) {
@@ -928,6 +973,26 @@ void MeshBuilder::Triangle(const Point3& a, const Point3& b, const Point3& c) {
 void MeshBuilder::Quad(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   Triangle(a, b, c);
   Triangle(a, c, d);
+}
+
+void MeshBuilder::FadedTriangle(const Point3& a, Rgb a_colour, const Point3& b, const Point3& c) {
+  const Rgb rim = colour_;
+  const Point3 up{0.0, 0.0, 1.0};
+  colour_ = a_colour;
+  Emit(a, up);
+  colour_ = rim;
+  Emit(b, up);
+  Emit(c, up);
+}
+
+void MeshBuilder::FadedQuad(const std::array<Point3, 4>& p, const std::array<Rgb, 4>& colours) {
+  const Rgb keep = colour_;
+  const Point3 up{0.0, 0.0, 1.0};
+  for (const int i : {0, 1, 2, 0, 2, 3}) {
+    colour_ = colours[static_cast<std::size_t>(i)];
+    Emit(p[static_cast<std::size_t>(i)], up);
+  }
+  colour_ = keep;
 }
 
 void MeshBuilder::LocalBox(const Pose2& frame, double cx, double cy, double length, double width,
@@ -1010,8 +1075,22 @@ void MeshBuilder::Polygon(const std::vector<Vec2>& outline, double z) {
   }
 }
 
+void OrientTriangles(std::vector<Vertex>& vertices, std::size_t first, std::size_t end) {
+  for (std::size_t i = first; i + 2 < end; i += 3) {
+    const Vertex& a = vertices[i];
+    const Vertex& b = vertices[i + 1];
+    const Vertex& c = vertices[i + 2];
+    const float ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    const float vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+    const float gx = uy * vz - uz * vy, gy = uz * vx - ux * vz, gz = ux * vy - uy * vx;
+    if (gx * a.nx + gy * a.ny + gz * a.nz < 0.0f) std::swap(vertices[i + 1], vertices[i + 2]);
+  }
+}
+
 StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed) {
-  return StaticBuilder(network, seed).Build();
+  StaticScene scene = StaticBuilder(network, seed).Build();
+  OrientTriangles(scene.vertices, 0, scene.vertices.size());
+  return scene;
 }
 
 void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out) {
@@ -1067,10 +1146,33 @@ void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out) {
     TrafficLight(mesh, line, state);
     CloseRange(out, mesh, first);
   }
+  // Headlights at night: the ego's own and every moving or waiting road vehicle's (not parked
+  // ones, bicycles or debris), each its own range.
+  out.lights.clear();
+  if (LightingFor(snapshot.weather).night > 0.3f) {
+    auto beam = [&](const Pose2& pose, double length, double width) {
+      const std::size_t first = mesh.vertices().size();
+      HeadlightBeam(mesh, {pose.ToWorld({0.5 * length, 0.0}), pose.heading}, width);
+      DrawRange range{first, mesh.vertices().size() - first, {}};
+      for (std::size_t i = first; i < mesh.vertices().size(); ++i) {
+        range.bounds.Add(mesh.vertices()[i].x, mesh.vertices()[i].y, mesh.vertices()[i].z);
+      }
+      out.lights.push_back(range);
+    };
+    beam(snapshot.ego.pose, snapshot.ego.length, snapshot.ego.width);
+    for (const ActorView& actor : snapshot.actors) {
+      if (actor.kind != ActorKind::kVehicle || actor.length < 2.5 ||
+          actor.subtype == ActorSubtype::kBicycle || actor.subtype == ActorSubtype::kMotorbike) {
+        continue;
+      }
+      beam(actor.pose, actor.length, actor.width);
+    }
+  }
   // Rain apart: drawn without depth writes and left out of the semantic image.
   const std::size_t first = mesh.vertices().size();
   Rain(snapshot, mesh);
   out.rain = {first, mesh.vertices().size() - first, {}};
+  OrientTriangles(mesh.vertices(), 0, first);
   out.vertices.swap(mesh.vertices());
 }
 

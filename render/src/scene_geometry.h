@@ -15,6 +15,7 @@ namespace loopbench::render::detail {
 /// How a vertex is lit (stored in the colour's alpha byte).
 enum class Shading : std::uint8_t {
   kLit = 0,          ///< Ambient + sun, fogged.
+  kLightPool = 32,   ///< Light thrown on the ground at night: added, scaled by night and fog.
   kEmissive = 64,    ///< Own colour, fogged (lamps that are on).
   kNightGlow = 128,  ///< Lit by day, glows with its own colour at night (lamp heads).
   kWindow = 192,     ///< Lit by day, warm light at night (lit windows).
@@ -63,6 +64,10 @@ class MeshBuilder {
   void Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset, double z);
   /// Vertical faces along `line` at `offset` (left positive) from z0 to z1.
   void Curtain(const std::vector<Vec2>& line, double offset, double z0, double z1);
+  /// A flat triangle facing up, coloured `a_colour` at a and the material's colour at b and c.
+  void FadedTriangle(const Point3& a, Rgb a_colour, const Point3& b, const Point3& c);
+  /// A flat quad facing up with a colour per corner.
+  void FadedQuad(const std::array<Point3, 4>& corners, const std::array<Rgb, 4>& colours);
   /// A flat polygon (fan from its centroid) at height z.
   void Polygon(const std::vector<Vec2>& outline, double z);
 
@@ -85,11 +90,16 @@ struct DrawRange {
   Bounds bounds;
 };
 
+/// Winds every triangle of vertices[first, end) counter-clockwise seen from the side its
+/// normal points to, so that back faces can be culled (GL_CULL_FACE).
+void OrientTriangles(std::vector<Vertex>& vertices, std::size_t first, std::size_t end);
+
 /// The town, built once: vertices grouped into square tiles, each one draw range.
 struct StaticScene {
   std::vector<Vertex> vertices;
   std::vector<DrawRange> tiles;
   std::vector<DrawRange> detail_tiles;  ///< Windows and lamps: drawn only near the camera.
+  std::vector<DrawRange> light_tiles;   ///< Street lamps' pools (kLightPool), night only.
 };
 StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed);
 
@@ -98,6 +108,8 @@ struct DynamicScene {
   std::vector<Vertex> vertices;
   std::vector<DrawRange> objects;
   DrawRange rain;  ///< Not in `objects`.
+  /// Headlight pools (kLightPool) of the ego and the vehicles, only at night; not in `objects`.
+  std::vector<DrawRange> lights;
 };
 void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <stdexcept>
 
 #include "loopbench/render/bev.h"
@@ -144,6 +145,15 @@ BgrImage ComposeMosaic(const std::vector<CameraImage>& cameras, const BgrImage& 
   return FromMat(canvas);
 }
 
+bool InfractionWantsStill(std::string_view key) {
+  static constexpr std::string_view kKeys[] = {
+      "collisions_layout", "collisions_pedestrian", "collisions_vehicle",
+      "red_light",         "stop_infraction",       "outside_route_lanes",
+      "route_dev",         "vehicle_blocked",       "yield_emergency_vehicle_infractions",
+      "scenario_timeouts", "route_timeout"};
+  return std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys);
+}
+
 void WritePng(const std::filesystem::path& file, const BgrImage& image) {
   WritePng(file, image.bgr, image.width, image.height);
 }
@@ -177,9 +187,15 @@ void VideoWriter::Write(const BgrImage& frame) {
     if (frames_ > 0) throw std::runtime_error("VideoWriter " + impl_->file.string() + ": closed");
     impl_->width = frame.width;
     impl_->height = frame.height;
-    const bool opened = impl_->writer.open(impl_->file.string(), cv::CAP_OPENCV_MJPEG,
-                                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), impl_->fps,
-                                           cv::Size(frame.width, frame.height));
+    // MPEG-4 Part 2 (XviD) in AVI through OpenCV's FFmpeg backend: about a seventh of the
+    // Motion-JPEG size and faster to encode; Motion-JPEG (OpenCV's own encoder) without FFmpeg.
+    const cv::Size size(frame.width, frame.height);
+    bool opened = impl_->writer.open(impl_->file.string(), cv::CAP_FFMPEG,
+                                     cv::VideoWriter::fourcc('X', 'V', 'I', 'D'), impl_->fps, size);
+    if (!opened) {
+      opened = impl_->writer.open(impl_->file.string(), cv::CAP_OPENCV_MJPEG,
+                                  cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), impl_->fps, size);
+    }
     if (!opened) {
       throw std::runtime_error("cannot write video " + impl_->file.string() +
                                " (missing folder or no permission?)");

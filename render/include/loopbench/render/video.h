@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "loopbench/common/camera.h"
@@ -55,8 +56,14 @@ BgrImage DepthToBgr(const CameraImage& camera);
 /// Writes a BGR image as a PNG. @throws std::runtime_error naming the file when it fails.
 void WritePng(const std::filesystem::path& file, const BgrImage& image);
 
-/// Writes a Motion-JPEG AVI (OpenCV's own encoder, no system codec needed), one frame per
-/// Write; every frame must have the size of the first.
+/// Whether an infraction of this Bench2Drive key deserves a still: collisions, red lights, stop
+/// signs, off-road driving, route deviation, blocked, yield to emergency vehicles and timeouts;
+/// not the periodic "min_speed_infractions" entries.
+bool InfractionWantsStill(std::string_view key);
+
+/// Writes an AVI, one frame per Write; every frame must have the size of the first. MPEG-4
+/// Part 2 (XviD) through OpenCV's FFmpeg backend (about 18 kB per 1920x540 mosaic), or
+/// Motion-JPEG with OpenCV's own encoder (about 120 kB) where FFmpeg is missing.
 class VideoWriter {
  public:
   /// @throws std::runtime_error naming the file when it cannot be opened.
