@@ -26,6 +26,30 @@ namespace {
 using test_support::kSuites;
 using test_support::ScenarioRun;
 
+// The line of sight itself: a box straight behind another is hidden, beside it seen, half
+// behind it half seen; only the sides facing the eye count; an occluder around the eye (the
+// ego's own body) is ignored.
+TEST(LineOfSight, HidesWhatIsBehindAFootprint) {
+  const sim::Footprint target{{{20.0, 0.0}, 0.0}, 2.0, 2.0};
+  const sim::Footprint wall{{{10.0, 0.0}, 0.0}, 1.0, 4.0};
+  const Vec2 eye{0.0, 0.0};
+  const auto open = sim::LineOfSightTo(eye, target, {});
+  EXPECT_EQ(open.facing_samples, 8);  // the near side only: the eye is level with the target
+  EXPECT_DOUBLE_EQ(open.fraction, 1.0);
+  EXPECT_DOUBLE_EQ(sim::LineOfSightTo(eye, target, std::vector{wall}).fraction, 0.0);
+  const sim::Footprint aside{{{10.0, 5.0}, 0.0}, 1.0, 4.0};
+  EXPECT_DOUBLE_EQ(sim::LineOfSightTo(eye, target, std::vector{aside}).fraction, 1.0);
+  // A wall whose edge is on the line to the target's centre hides half of its near side.
+  const sim::Footprint half{{{10.0, -2.0}, 0.0}, 1.0, 4.0};
+  EXPECT_DOUBLE_EQ(sim::LineOfSightTo(eye, target, std::vector{half}).fraction, 0.5);
+  // From a corner, two sides face the eye.
+  EXPECT_EQ(sim::LineOfSightTo({10.0, 10.0}, target, {}).facing_samples, 16);
+  const sim::Footprint body{{{0.0, 0.0}, 0.0}, 4.9, 2.1};
+  EXPECT_DOUBLE_EQ(sim::LineOfSightTo(eye, target, std::vector{body}).fraction, 1.0);
+  EXPECT_TRUE(sim::SegmentMeetsFootprint({0.0, 0.0}, {20.0, 0.0}, wall));
+  EXPECT_FALSE(sim::SegmentMeetsFootprint({0.0, 0.0}, {20.0, 10.0}, wall));
+}
+
 /// One tick of a case: the hidden actor's line of sight from the front camera.
 struct Sample {
   double time{0.0};      ///< s since the trigger.
