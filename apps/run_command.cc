@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -59,8 +60,14 @@ int Run(const Arguments& args) {
   options.suite = scenarios::kDefaultSuite;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
-    if (arg == "--suite") {
+    if (arg == "--suite" || arg == "--routes") {
+      // --routes: Bench2Drive's name for a route file (docs/real_data.md).
       options.suite = FlagValue(args, &i);
+    } else if (arg == "--carla-towns" || arg == "--carla-xodr") {
+      // Where a route file's CARLA towns are; the suite loader reads them from the environment.
+      const std::string dir = FlagValue(args, &i);
+      setenv(arg == "--carla-towns" ? "LOOPBENCH_CARLA_TOWNS" : "LOOPBENCH_CARLA_XODR", dir.c_str(),
+             1);
     } else if (arg == "--agent") {
       options.agent = FlagValue(args, &i);
     } else if (arg == "--out") {
@@ -113,9 +120,16 @@ LOOPBENCH_COMMAND(run, "run",
                   "run [--suite NAME|FILE] [--agent NAME] [--out DIR] [--overwrite] [--bev]\n"
                   "    [--video] [--workers N] [--resume [--force]] [--repetitions K] [--shard k/N]\n"
                   "    [--route-timeout S]\n"
+                  "    [--routes FILE.xml --carla-towns DIR [--carla-xodr DIR]]\n"
                   "    Runs every route of a suite with one planner and prints the leaderboard.\n"
                   "    --suite          built-in suite name or suite YAML file (default: "
                   "town01_default)\n"
+                  "    --routes         a Bench2Drive or DOS route file (.xml; DOS: its .json "
+                  "beside it)\n"
+                  "    --carla-towns    folder of imported CARLA towns for --routes "
+                  "(import-town)\n"
+                  "    --carla-xodr     folder of CARLA .xodr maps: missing towns are "
+                  "imported\n"
                   "    --agent          built-in planner (default: expert)\n"
                   "    --out            results folder (default: results/latest)\n"
                   "    --overwrite      replace a run already in --out\n"

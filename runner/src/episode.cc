@@ -65,6 +65,23 @@ std::vector<PreparedEpisode> PrepareSuite(const scenarios::Suite& suite) {
   std::map<std::filesystem::path, std::shared_ptr<const routes::RoadNetwork>> networks;
   std::vector<PreparedEpisode> prepared;
   for (const auto& spec : suite.episodes) {
+    if (spec.town.empty() && !spec.refused.empty()) {
+      // Refused for want of a map (a route file's town that is not available): not run.
+      PreparedEpisode episode{spec, nullptr, {}};
+      episode.header.route_id = spec.route_id;
+      // Its record needs a route: the keypoints as the file gives them, unplanned.
+      for (std::size_t i = 0; i < spec.keypoints.size(); ++i) {
+        RoutePoint point;
+        point.pose.position = spec.keypoints[i];
+        const std::size_t j = i + 1 < spec.keypoints.size() ? i + 1 : i;
+        const std::size_t k = j == i && i > 0 ? i - 1 : i;
+        const Vec2 d = spec.keypoints[j] - spec.keypoints[k];
+        point.pose.heading = std::atan2(d.y, d.x);
+        episode.header.route.points.push_back(point);
+      }
+      prepared.push_back(std::move(episode));
+      continue;
+    }
     auto& network = networks[spec.town];
     if (!network) {
       network = std::make_shared<const routes::RoadNetwork>(routes::RoadNetwork::Load(spec.town));

@@ -12,6 +12,8 @@
 #include "loopbench/scenarios/scenario_file.h"
 #include "loopbench/scenarios/suite.h"
 
+#include "route_import_internal.h"
+
 namespace loopbench::scenarios {
 
 namespace {
@@ -198,6 +200,8 @@ Suite LoadSuite(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError(file.string(), "", "suite file not found");
   }
+  // A third-party route file run as it is (docs/real_data.md).
+  if (file.extension() == ".xml") return internal::LoadRouteFileSuite(file);
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
@@ -207,6 +211,8 @@ Suite LoadSuite(const std::filesystem::path& file) {
         "line " + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1),
         "malformed YAML: " + error.msg);
   }
+  // A suite that names third-party route files (docs/real_data.md).
+  if (internal::IsImportedRouteSuite(root)) return internal::LoadImportedRouteSuite(file, root);
   const YamlReader reader(file);
   reader.RequireKeys(root,
                      {"name", "town", "seed", "background_vehicles", "background",

@@ -15,6 +15,12 @@ add_dependencies(scenario_dos_test loopbench_towns)
 loopbench_add_test(scenario_dos_occlusion_test SOURCES dos_occlusion_test.cc
   DEPS loopbench::scenarios loopbench::routes loopbench::sim LABEL unit)
 add_dependencies(scenario_dos_occlusion_test loopbench_towns)
+# The real route files of ../shared/data (Bench2Drive-220, DOS's 100 cases) on the CARLA towns
+# imported once into <build>/carla_towns; the whole sets start in the long test.
+loopbench_add_test(scenario_route_import_test SOURCES route_import_test.cc
+  DEPS loopbench::scenarios loopbench::runner loopbench::agents loopbench::routes LABEL integration)
+loopbench_add_test(scenario_route_import_long_test SOURCES route_import_long_test.cc
+  DEPS loopbench::scenarios loopbench::runner loopbench::agents loopbench::routes LABEL long)
 # Long: all 220 bench2drive220 routes with the expert and with lane-follow, then the outcome
 # table's invariants (scripts/outcome_table.py --check); the table lands in the build folder.
 find_program(LOOPBENCH_OUTCOMES_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
