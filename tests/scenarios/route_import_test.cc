@@ -7,6 +7,8 @@
 #include "loopbench/scenarios/route_import.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -171,6 +173,51 @@ TEST(DosRoutes, TheHundredCasesLoadOnTown05WithTheCataloguesEvents) {
   // the type has a fixed column of four trucks whose front one starts 34.5 m after T, so it
   // cannot brake 7 m before that line. Every other case gets its parameters.
   EXPECT_EQ(refused, (std::set<std::string>{"DOS_04_3", "DOS_04_13"}));
+}
+
+TEST(RouteFileSuites, ARouteFileRunsAsItIsWithTheTownsFromTheEnvironment) {
+  LOOPBENCH_REQUIRE_SHARED(SharedData("dos/DOS_01_town05.xml"));
+  LOOPBENCH_REQUIRE_SHARED(SharedData("xodr/Town05.xodr"));
+  const std::filesystem::path xml = SharedData("dos/DOS_01_town05.xml");
+  // What `run --routes FILE` does without --carla-towns: a clear refusal, nothing run.
+  unsetenv("LOOPBENCH_CARLA_TOWNS");
+  try {
+    LoadSuite(xml);
+    FAIL() << "a route file without towns loaded";
+  } catch (const InputError& error) {
+    EXPECT_NE(error.reason().find("--carla-towns"), std::string::npos) << error.reason();
+  }
+  // `run --routes DOS_01_town05.xml --carla-towns DIR`: the .json beside it gives the events.
+  LoadSuite(DosSuite());  // imports Town05 into the shared folder if needed
+  setenv("LOOPBENCH_CARLA_TOWNS", CarlaTownsDir().c_str(), 1);
+  const Suite suite = LoadSuite(xml);
+  unsetenv("LOOPBENCH_CARLA_TOWNS");
+  ASSERT_EQ(suite.episodes.size(), 25u);
+  EXPECT_EQ(suite.name, "DOS_01_town05");
+  for (const EpisodeSpec& episode : suite.episodes) {
+    EXPECT_EQ(episode.route_id.rfind("DOS_01_", 0), 0u);
+    EXPECT_EQ(episode.criteria_profile, "dos");
+    EXPECT_TRUE(episode.refused.empty()) << episode.route_id << ": " << episode.refused;
+  }
+}
+
+TEST(RouteFileSuites, UnknownKeysAndMissingTownsFolderAreErrorsWithTheirLine) {
+  const auto expect_error = [](const std::string& body, const std::string& part) {
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / "loopbench_route_import_bad.yaml";
+    std::ofstream(file) << body;
+    try {
+      LoadSuite(file);
+      ADD_FAILURE() << "loaded: " << body;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(part), std::string::npos) << error.what();
+    }
+  };
+  expect_error("name: x\nbench2drive_routes: a.xml\ncarla_townz: t\n",
+               "line 3:1: unknown key 'carla_townz'");
+  expect_error("name: x\nbench2drive_routes: a.xml\n", "needs 'carla_towns'");
+  expect_error("name: x\ncarla_towns: t\ndos_routes: [{routes: a.xml}]\n",
+               "needs routes: and events:");
 }
 
 }  // namespace
