@@ -14,6 +14,8 @@ target_compile_definitions(loopbench_bench PRIVATE
   LOOPBENCH_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 # agents_bench.cc: per-step overhead of built-in, plugin and process planners.
 target_sources(loopbench_bench PRIVATE agents_bench.cc)
+# process_planner_bench.cc: six-camera step, in-process vs process (images with no copy).
+target_sources(loopbench_bench PRIVATE process_planner_bench.cc)
 if(EXISTS /usr/bin/python3)
   set(LOOPBENCH_BENCH_PYTHON /usr/bin/python3)
 else()

@@ -3,9 +3,11 @@
 #include "loopbench/runner/closed_loop.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "loopbench/agents/route_navigator.h"
@@ -170,6 +172,9 @@ struct CameraState {
   std::unique_ptr<render::CameraRenderer> renderer;
   std::vector<CameraSpec> planner_rig;
   std::vector<CameraImage> planner_images;
+  /// The planner's own memory for its pixels (Planner::ImageBuffers), rendered into with no
+  /// copy; planner_images then hold no pixels. Empty: the pixels go into planner_images.
+  std::vector<std::span<std::byte>> planner_buffers;
   std::vector<render::SceneProp> props;
   WeatherParameters weather;
   std::optional<Tick> rendered_tick;
@@ -286,6 +291,34 @@ struct ClosedLoop::Impl {
     }
   }
 
+  /// Takes the memory the planner lends for its pixels, when it lends some and the video does
+  /// not tile the planner's images (the mosaic reads CameraImage::bgra). After Reset.
+  void UsePlannerImageBuffers() {
+    if (!cameras || cameras->planner_rig.empty() ||
+        (cameras->writer && cameras->video_rig.empty())) {
+      return;
+    }
+    std::vector<std::span<std::byte>> buffers;
+    try {
+      buffers = planner.ImageBuffers();
+    } catch (const std::exception& error) {
+      throw AgentSetupError(std::string("planner image buffers: ") + error.what());
+    }
+    if (buffers.empty()) return;
+    const std::vector<CameraSpec>& rig = cameras->planner_rig;
+    bool fit = buffers.size() == rig.size();
+    for (std::size_t c = 0; fit && c < rig.size(); ++c) {
+      fit = buffers[c].size() >=
+            static_cast<std::size_t>(rig[c].width) * static_cast<std::size_t>(rig[c].height) * 4;
+    }
+    if (!fit) {
+      throw AgentSetupError("planner image buffers: " + std::to_string(buffers.size()) +
+                            " buffers do not fit its " + std::to_string(rig.size()) +
+                            " cameras (one per camera, width*height*4 bytes each)");
+    }
+    cameras->planner_buffers = std::move(buffers);
+  }
+
   /// Renders the cameras from the world as it is now, unless already done for this tick.
   void RenderCameras() {
     CameraState& state = *cameras;
@@ -300,7 +333,12 @@ struct ClosedLoop::Impl {
     snapshot.frame = world->tick();
     try {
       if (!state.planner_rig.empty()) {
-        state.renderer->Render(snapshot, state.planner_rig, state.planner_images);
+        if (state.planner_buffers.empty()) {
+          state.renderer->Render(snapshot, state.planner_rig, state.planner_images);
+        } else {
+          state.renderer->RenderInto(snapshot, state.planner_rig, state.planner_buffers,
+                                     state.planner_images);
+        }
       }
       if (!state.video_rig.empty()) {
         state.renderer->Render(snapshot, state.video_rig, state.video_images);
@@ -512,6 +550,7 @@ ClosedLoop::ClosedLoop(const PreparedEpisode& episode, agents::Planner& planner,
   } catch (const std::exception& error) {
     throw AgentSetupError(std::string("planner set-up: ") + error.what());
   }
+  impl_->UsePlannerImageBuffers();
 }
 
 ClosedLoop::~ClosedLoop() = default;

@@ -45,3 +45,7 @@ add_dependencies(agents_integration_test loopbench_test_plugin loopbench_example
 loopbench_add_test(agents_process_images_test SOURCES process_images_test.cc
   DEPS loopbench::agents loopbench::render loopbench::routes LABEL unit)
 target_compile_definitions(agents_process_images_test PRIVATE ${LOOPBENCH_AGENT_TEST_DEFINITIONS})
+loopbench_add_test(agents_process_camera_loop_test SOURCES process_camera_loop_test.cc
+  DEPS loopbench::runner loopbench::agents loopbench::scenarios LABEL integration)
+target_compile_definitions(agents_process_camera_loop_test PRIVATE
+  ${LOOPBENCH_AGENT_TEST_DEFINITIONS})
