@@ -6,43 +6,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "expert_geometry.h"
+
 namespace loopbench::agents {
 
-namespace {
-
-/// The first route index whose arc length reaches `s` (clamped to the route).
-size_t IndexAt(const std::vector<double>& arc, double s) {
-  const auto it = std::lower_bound(arc.begin(), arc.end(), s);
-  if (it == arc.end()) return arc.size() - 1;
-  return static_cast<size_t>(it - arc.begin());
-}
-
-/// The route point nearest to `position` in [first, last), and the position in its frame.
-struct RouteProjection {
-  size_t index{0};
-  Vec2 local;
-  bool found{false};
-};
-
-RouteProjection Project(const DenseRoute& route, size_t first, size_t last, Vec2 position) {
-  RouteProjection best;
-  double best_distance = 1e18;
-  for (size_t i = first; i < last && i < route.points.size(); ++i) {
-    const double d = Distance(route.points[i].pose.position, position);
-    if (d < best_distance) {
-      best_distance = d;
-      best.index = i;
-    }
-  }
-  if (best_distance > 1e17) return best;
-  best.local = route.points[best.index].pose.ToLocal(position);
-  // Beyond the scanned range's ends the nearest point is an end point: still a match if the
-  // actor lies along the route from it.
-  best.found = std::abs(best.local.x) < 3.0 || best.index + 1 == last || best.index == first;
-  return best;
-}
-
-}  // namespace
+using expert::IndexAt;
 
 void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   follower_ = RouteFollower{};
@@ -52,6 +20,10 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   waiting_for_gap_ = false;
   wait_index_ = 0;
   held_since_ = 0.0;
+  tracks_.clear();
+  stops_done_.clear();
+  yielding_.clear();
+  standing_since_ = -1.0;
 }
 
 VehicleControl ExpertPlanner::Step(const Observation& observation) {
@@ -83,147 +55,26 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     const bool pulling_out = follower_.index() < bypass_.full_start;
     desired_speed = std::min(desired_speed, pulling_out ? 3.0 : params_.bypass_speed);
   }
-  const double acceleration = IdmAcceleration(speed, desired_speed, FindLeader(observation));
+  UpdateTracks(observation);
+  if (speed < 0.1) {
+    if (standing_since_ < 0.0) standing_since_ = observation.time;
+  } else {
+    standing_since_ = -1.0;
+  }
+  Leader leader = FindLeader(observation);
+  const auto nearer = [&leader](const Leader& other) {
+    if (other.gap < leader.gap) leader = other;
+  };
+  if (params_.stop_at_stop_signs) nearer(StopSignLeader(observation));
+  if (params_.yield_to_crossing && params_.react_to_actors) {
+    nearer(ConflictLeader(observation, desired_speed));
+  }
+  const double acceleration = IdmAcceleration(speed, desired_speed, leader);
   VehicleControl control = AccelerationToControl(acceleration, speed);
   // Hold still firmly once stopped behind something, instead of creeping.
   if (speed < 0.3 && acceleration < 0.0) control.brake = 1.0;
   control.steer = follower_.PurePursuitSteer(route, ego, bypass_);
   return control;
-}
-
-void ExpertPlanner::PlanBypass(const Observation& observation) {
-  const DenseRoute& route = *observation.dense_route;
-  const auto& points = route.points;
-  const EgoState& ego = observation.ego;
-  const size_t start = follower_.index();
-  const double s_ego = arc_[start];
-  const size_t scan_end = IndexAt(arc_, s_ego + params_.bypass_detect_range + 10.0) + 1;
-  const double ego_half_width = ego.width / 2.0;
-
-  struct Blocker {
-    size_t actor{0};
-    double s_first{0.0};  // m of arc: the footprint's rear and front along the route
-    double s_last{0.0};
-    double low{0.0};  // m, its right and left edges from the route centre (positive left)
-    double high{0.0};
-  };
-  std::vector<Blocker> blockers;
-  const auto& actors = *observation.actors;
-  for (size_t a = 0; a < actors.size(); ++a) {
-    const ActorView& actor = actors[a];
-    // Only the scenario's stopped obstacles: background traffic queues and starts again.
-    if (actor.background || actor.kind == ActorKind::kPedestrian) continue;
-    if (Norm(actor.velocity) > 0.3) continue;
-    if (Distance(actor.pose.position, ego.pose.position) > params_.bypass_detect_range + 20.0) {
-      continue;
-    }
-    const RouteProjection p = Project(route, start, scan_end, actor.pose.position);
-    if (!p.found || std::abs(p.local.x) > 3.0 || points[p.index].in_junction) continue;
-    const double relative = actor.pose.heading - points[p.index].pose.heading;
-    const double half_lateral = actor.length / 2.0 * std::abs(std::sin(relative)) +
-                                actor.width / 2.0 * std::abs(std::cos(relative));
-    const double half_along = actor.length / 2.0 * std::abs(std::cos(relative)) +
-                              actor.width / 2.0 * std::abs(std::sin(relative));
-    Blocker b{a, arc_[p.index] + p.local.x - half_along, arc_[p.index] + p.local.x + half_along,
-              p.local.y - half_lateral, p.local.y + half_lateral};
-    // Only what the leader search would stop for: elsewhere the route already clears it.
-    const double reach = params_.corridor_half_width + actor.width / 2.0;
-    bool in_corridor = false;
-    for (size_t i = start; i < scan_end && i < points.size() && !in_corridor; ++i) {
-      in_corridor = Distance(actor.pose.position, points[i].pose.position) < reach;
-    }
-    if (!in_corridor) continue;
-    if (b.s_first - s_ego < ego.length / 2.0 || b.s_first - s_ego > params_.bypass_detect_range) {
-      continue;
-    }
-    blockers.push_back(b);
-  }
-  if (blockers.empty()) return;
-  std::sort(blockers.begin(), blockers.end(),
-            [](const Blocker& x, const Blocker& y) { return x.s_first < y.s_first; });
-
-  // Obstacles closer together than a car can slot in between are passed in one go.
-  const bool pass_left = (blockers[0].low + blockers[0].high) / 2.0 < 0.0;
-  double s_last = blockers[0].s_last;
-  double edge = pass_left ? blockers[0].high : blockers[0].low;
-  std::vector<size_t> cluster{blockers[0].actor};
-  for (size_t k = 1; k < blockers.size(); ++k) {
-    if (blockers[k].s_first - s_last > 12.0) break;
-    s_last = std::max(s_last, blockers[k].s_last);
-    edge = pass_left ? std::max(edge, blockers[k].high) : std::min(edge, blockers[k].low);
-    cluster.push_back(blockers[k].actor);
-  }
-  const double offset = pass_left ? edge + ego_half_width + params_.bypass_margin
-                                  : edge - ego_half_width - params_.bypass_margin;
-  if (std::abs(offset) > 4.5) return;  // more than a lane: not a pass we can make
-
-  const double s_first = blockers[0].s_first;
-  LateralProfile profile;
-  profile.offset = offset;
-  profile.full_start = std::max(IndexAt(arc_, s_first - ego.length),
-                                IndexAt(arc_, s_ego + params_.bypass_ramp / 2.0));
-  profile.full_end = IndexAt(arc_, s_last + ego.length + 1.0);
-  profile.ramp_in_start =
-      std::max(start, IndexAt(arc_, arc_[profile.full_start] - params_.bypass_ramp));
-  profile.ramp_out_end = IndexAt(arc_, arc_[profile.full_end] + params_.bypass_ramp);
-  if (profile.ramp_in_start >= profile.full_start) profile.ramp_in_start = start;
-  // Junctions and the route's own lane changes are not places to swerve.
-  for (size_t i = profile.ramp_in_start; i <= profile.ramp_out_end && i < points.size(); ++i) {
-    const RoadOption option = points[i].option;
-    if (points[i].in_junction || option == RoadOption::kChangeLaneLeft ||
-        option == RoadOption::kChangeLaneRight) {
-      return;
-    }
-  }
-  if (BypassIsClear(observation, profile, cluster)) {
-    bypass_ = profile;
-  } else {
-    waiting_for_gap_ = true;
-    wait_index_ = profile.full_start;
-  }
-}
-
-bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralProfile& profile,
-                                  const std::vector<size_t>& cluster) const {
-  const DenseRoute& route = *observation.dense_route;
-  const EgoState& ego = observation.ego;
-  const size_t start = follower_.index();
-  const double s_ego = arc_[start];
-  const double s_exit = arc_[profile.full_end];
-  // Time to reach the exit accelerating at 1.5 m/s^2 up to the bypass speed.
-  const double v0 = std::max(ego.forward_speed(), 0.0);
-  const double v_max = std::max(params_.bypass_speed, v0);
-  const double distance = s_exit - s_ego;
-  const double t_accelerate = (v_max - v0) / 1.5;
-  const double d_accelerate = v0 * t_accelerate + 0.75 * t_accelerate * t_accelerate;
-  const double t_exit = distance <= d_accelerate ? (-v0 + std::sqrt(v0 * v0 + 3.0 * distance)) / 1.5
-                                                 : t_accelerate + (distance - d_accelerate) / v_max;
-  const size_t first = start > 40 ? start - 40 : 0;
-  const size_t last = IndexAt(arc_, s_exit + 150.0) + 1;
-  const auto& actors = *observation.actors;
-  for (size_t a = 0; a < actors.size(); ++a) {
-    if (std::find(cluster.begin(), cluster.end(), a) != cluster.end()) continue;
-    const ActorView& actor = actors[a];
-    if (actor.kind == ActorKind::kPedestrian) continue;
-    const RouteProjection p = Project(route, first, last, actor.pose.position);
-    if (!p.found) continue;
-    const double lateral = p.local.y;
-    const bool on_pass_side = profile.offset > 0.0 ? lateral > 0.8 : lateral < -0.8;
-    if (!on_pass_side || std::abs(lateral) > std::abs(profile.offset) + 4.0) continue;
-    const double s_actor = arc_[p.index] + p.local.x;
-    const double along = Dot(actor.velocity, route.points[p.index].pose.Forward());
-    if (along < -0.5) {
-      if (s_actor < s_ego - 5.0) continue;  // already past us
-      // Oncoming: it must still be beyond the exit when the ego gets there.
-      if (s_actor + along * (t_exit + 1.5) < s_exit + 10.0) return false;
-    } else if (along <= 0.5) {
-      if (s_actor > s_ego - 5.0 && s_actor < s_exit + 10.0) return false;
-    } else {
-      if (s_actor < s_ego + 5.0 && s_actor > s_ego - 40.0 && along > v0 + 1.0) return false;
-      if (s_actor >= s_ego && s_actor < s_exit + 10.0 && along < v_max) return false;
-    }
-  }
-  return true;
 }
 
 ExpertPlanner::Leader ExpertPlanner::FindLeader(const Observation& observation) const {

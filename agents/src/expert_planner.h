@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "loopbench/agents/planner.h"
@@ -29,10 +31,19 @@ struct ExpertParams {
   double bypass_wait_gap{9.0};   ///< m behind the obstacle where the ego waits for a gap.
   double bypass_hold_time{2.0};  ///< s held up behind an obstacle before passing it.
   double bypass_speed{8.0};      ///< m/s, speed cap while shifted.
+  // Yielding (expert_junction.cc): other actors' paths are predicted over `conflict_horizon`
+  // and the ego gives way where one would be in the ego's path when the ego is.
+  bool yield_to_crossing{true};
+  double conflict_horizon{6.0};     ///< s of prediction of other actors' paths.
+  double conflict_margin{1.2};      ///< s of time gap wanted before and after an actor.
+  double conflict_lookahead{45.0};  ///< m of route ahead where conflicts are looked for.
+  bool stop_at_stop_signs{true};
+  double stop_sign_hold{0.3};  ///< s standing still at a stop sign before going on.
 };
 
 /// The privileged rule-based planner: follows the route by pure pursuit, keeps an IDM gap to
-/// whatever is in its corridor, and stops at red (and catchable yellow) lights.
+/// whatever is in its corridor, stops at red (and catchable yellow) lights and at stop signs,
+/// gives way to actors whose predicted path crosses its own, and passes stopped obstacles.
 class ExpertPlanner final : public Planner {
  public:
   explicit ExpertPlanner(const ExpertParams& params = {}) : params_(params) {}
@@ -46,6 +57,14 @@ class ExpertPlanner final : public Planner {
     double gap{1e9};
     double speed{0.0};
   };
+  /// What the expert remembers of an actor from the last tick, to estimate turn and braking.
+  struct Track {
+    double heading{0.0};       ///< rad, of the velocity (of the pose when standing).
+    double speed{0.0};         ///< m/s.
+    double yaw_rate{0.0};      ///< rad/s, smoothed.
+    double acceleration{0.0};  ///< m/s^2 along the path, smoothed.
+    double time{0.0};          ///< s when seen.
+  };
   Leader FindLeader(const Observation& observation) const;
   /// Plans a sideways pass around stopped scenario obstacles blocking the route ahead: sets
   /// bypass_ when the gap to other traffic (oncoming included) allows it, else
@@ -56,6 +75,17 @@ class ExpertPlanner final : public Planner {
                      const std::vector<size_t>& cluster) const;
   double IdmAcceleration(double speed, double desired_speed, const Leader& leader) const;
 
+  // expert_junction.cc
+  /// Updates tracks_ from this tick's actors.
+  void UpdateTracks(const Observation& observation);
+  /// A virtual leader where the ego must stop for a stop sign it has not yet stopped at.
+  Leader StopSignLeader(const Observation& observation);
+  /// A virtual leader before the first place where another actor's predicted path meets the
+  /// ego's within the time margin, unless the ego can no longer stop before it.
+  Leader ConflictLeader(const Observation& observation, double desired_speed);
+  /// Arc length (m) of the ego's centre along the route.
+  double EgoArc(const Observation& observation) const;
+
   ExpertParams params_;
   RouteFollower follower_;
   LateralProfile bypass_;    ///< Active sideways shift; offset 0 when none.
@@ -64,6 +94,10 @@ class ExpertPlanner final : public Planner {
   bool waiting_for_gap_{false};  ///< A bypass is planned but traffic does not allow it yet.
   size_t wait_index_{0};         ///< Route index where the full sideways shift must begin.
   double held_since_{0.0};       ///< s: last time the ego moved at 1 m/s or more.
+  std::map<ActorId, Track> tracks_;
+  std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.
+  std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
+  double standing_since_{-1.0};          ///< s since the ego stands still; < 0 when moving.
 };
 
 }  // namespace loopbench::agents

@@ -8,6 +8,7 @@
 #include "loopbench/common/camera.h"
 #include "loopbench/common/route.h"
 #include "loopbench/common/time.h"
+#include "loopbench/common/trace.h"
 #include "loopbench/common/world_view.h"
 
 namespace loopbench::agents {
@@ -40,6 +41,8 @@ struct Observation {
   const std::vector<ActorView>* actors{nullptr};
   const std::vector<StopLine>* stop_lines{nullptr};
   const std::vector<SignalState>* signals{nullptr};  ///< One per stop line.
+  /// Stop signs on the route: their trigger volumes (where a full stop is due).
+  const std::vector<StopSign>* stop_signs{nullptr};
 };
 
 /// Fills imu, gnss and speed from observation.ego.

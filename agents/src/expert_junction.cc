@@ -1,0 +1,225 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// The expert's giving way: stop signs, and actors whose predicted path crosses the ego's
+// (crossing and oncoming traffic at junctions, flows merged into, red-light runners).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "expert_geometry.h"
+#include "expert_planner.h"
+
+namespace loopbench::agents {
+
+using expert::IndexAt;
+using expert::TravelTime;
+
+namespace {
+
+constexpr double kPredictionStep = 0.25;     // s between predicted poses
+constexpr double kMovingSpeed = 0.5;         // m/s: slower actors are taken as standing
+constexpr double kEgoAcceleration = 1.5;     // m/s^2 assumed when timing the ego's arrival
+constexpr double kYieldBraking = 6.0;        // m/s^2: harder than this, the ego goes on
+constexpr double kLateralMargin = 0.4;       // m kept sideways from a predicted footprint
+constexpr double kStopBeforeConflict = 1.0;  // m between the ego's bumper and the conflict
+constexpr double kHysteresis = 0.4;          // s added to the margin for an actor yielded to
+constexpr double kPatience = 10.0;           // s standing before gaps are taken tighter
+constexpr double kMarginDecay = 0.05;        // s of margin dropped per s waited beyond that
+constexpr double kMinMargin = 0.4;           // s: the tightest gap margin ever accepted
+constexpr double kMaxPredictedTurn = std::numbers::pi / 2.0;  // rad over the prediction
+
+}  // namespace
+
+double ExpertPlanner::EgoArc(const Observation& observation) const {
+  const auto& points = observation.dense_route->points;
+  const size_t start = follower_.index();
+  return arc_[start] - observation.ego.pose.ToLocal(points[start].pose.position).x;
+}
+
+void ExpertPlanner::UpdateTracks(const Observation& observation) {
+  if (observation.actors == nullptr) return;
+  std::map<ActorId, Track> next;
+  for (const ActorView& actor : *observation.actors) {
+    Track track;
+    track.speed = Norm(actor.velocity);
+    track.heading = track.speed > kMovingSpeed ? std::atan2(actor.velocity.y, actor.velocity.x)
+                                               : actor.pose.heading;
+    track.time = observation.time;
+    const auto it = tracks_.find(actor.id);
+    if (it != tracks_.end()) {
+      const Track& last = it->second;
+      const double dt = observation.time - last.time;
+      if (dt > 1e-3) {
+        // Heading from velocity is noisy at walking pace: estimate turns only when moving.
+        const double yaw_rate = track.speed > 2.0 && last.speed > 2.0
+                                    ? WrapAngle(track.heading - last.heading) / dt
+                                    : 0.0;
+        const double acceleration = (track.speed - last.speed) / dt;
+        track.yaw_rate = 0.6 * last.yaw_rate + 0.4 * std::clamp(yaw_rate, -1.0, 1.0);
+        track.acceleration = 0.6 * last.acceleration + 0.4 * std::clamp(acceleration, -10.0, 5.0);
+      } else {
+        track.yaw_rate = last.yaw_rate;
+        track.acceleration = last.acceleration;
+      }
+    }
+    next.emplace(actor.id, track);
+  }
+  tracks_ = std::move(next);
+}
+
+ExpertPlanner::Leader ExpertPlanner::StopSignLeader(const Observation& observation) {
+  Leader leader;
+  if (observation.stop_signs == nullptr || observation.stop_signs->empty()) return leader;
+  const auto& points = observation.dense_route->points;
+  const EgoState& ego = observation.ego;
+  const double s_ego = EgoArc(observation);
+  const size_t first = follower_.index() > 10 ? follower_.index() - 10 : 0;
+  const size_t last = IndexAt(arc_, s_ego + params_.horizon) + 1;
+  for (const StopSign& sign : *observation.stop_signs) {
+    if (std::find(stops_done_.begin(), stops_done_.end(), sign.id) != stops_done_.end()) continue;
+    if (Distance(sign.centre, ego.pose.position) > params_.horizon + 10.0) continue;
+    // The route point nearest the trigger volume's centre, if the route runs through it.
+    size_t best = last;
+    double best_distance = 1e18;
+    for (size_t i = first; i < last && i < points.size(); ++i) {
+      const Vec2 d = points[i].pose.position - sign.centre;
+      if (std::abs(d.x) > sign.extent.x + 1.0 || std::abs(d.y) > sign.extent.y + 1.0) continue;
+      const double distance = Norm(d);
+      if (distance < best_distance) {
+        best_distance = distance;
+        best = i;
+      }
+    }
+    if (best >= last || best >= points.size()) continue;
+    // m from the ego's centre to where its centre should stand: the volume's centre, where
+    // RunningStopTest surely sees the ego.
+    const double to_stop = arc_[best] - s_ego;
+    if (to_stop < -3.0) {
+      stops_done_.push_back(sign.id);  // passed without stopping: nothing left to do
+      continue;
+    }
+    if (std::abs(to_stop) < 3.0 && standing_since_ >= 0.0 &&
+        observation.time - standing_since_ >= params_.stop_sign_hold) {
+      stops_done_.push_back(sign.id);
+      continue;
+    }
+    // IDM stands min_gap behind its leader: put the virtual one that far past the stop point.
+    const double gap = std::max(to_stop - 0.5, 0.0) + params_.min_gap;
+    if (gap < leader.gap) leader = {gap, 0.0};
+  }
+  return leader;
+}
+
+ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observation,
+                                                    double desired_speed) {
+  Leader leader;
+  std::vector<ActorId> yielding;
+  // Held up long at the same place: accept tighter (still collision-free) gaps, as a driver
+  // who would otherwise never get through does.
+  const double waited = standing_since_ >= 0.0 ? observation.time - standing_since_ : 0.0;
+  const double margin = std::max(
+      kMinMargin, params_.conflict_margin - std::max(waited - kPatience, 0.0) * kMarginDecay);
+  if (observation.actors == nullptr) return leader;
+  const DenseRoute& route = *observation.dense_route;
+  const auto& points = route.points;
+  const EgoState& ego = observation.ego;
+  const double speed = std::max(ego.forward_speed(), 0.0);
+  const double s_ego = EgoArc(observation);
+  const double ego_half_length = ego.length / 2.0;
+  const double ego_half_width = ego.width / 2.0;
+  const size_t start = follower_.index();
+  const size_t behind = IndexAt(arc_, s_ego - 30.0);
+  const size_t end = IndexAt(arc_, s_ego + params_.conflict_lookahead) + 1;
+  const int steps = static_cast<int>(std::ceil(params_.conflict_horizon / kPredictionStep));
+
+  for (const ActorView& actor : *observation.actors) {
+    if (actor.kind == ActorKind::kStatic) continue;
+    const auto track_it = tracks_.find(actor.id);
+    if (track_it == tracks_.end()) continue;
+    const Track& track = track_it->second;
+    if (track.speed < kMovingSpeed) continue;
+    const double reach_out = track.speed * params_.conflict_horizon + 10.0;
+    if (Distance(actor.pose.position, ego.pose.position) > params_.conflict_lookahead + reach_out) {
+      continue;
+    }
+    // Already in the ego's lane and going its way: a leader or a follower, which the gap
+    // keeping handles.
+    {
+      const expert::RouteProjection p = expert::Project(route, behind, end, actor.pose.position);
+      if (p.found && std::abs(p.local.y) < 1.6 &&
+          std::abs(WrapAngle(track.heading - points[p.index].pose.heading)) < 0.5) {
+        continue;
+      }
+    }
+    // Predict: constant turn rate (capped), braking continued to a stop, no speeding up.
+    double x = actor.pose.position.x;
+    double y = actor.pose.position.y;
+    double heading = track.heading;
+    double v = track.speed;
+    const double braking = std::min(track.acceleration, 0.0);
+    double turned = 0.0;
+    const double along_reach = actor.length / 2.0 + ego_half_width + kLateralMargin;
+    const double side_reach = actor.width / 2.0 + ego_half_width + kLateralMargin;
+    double t_in = -1.0;
+    double t_out = -1.0;
+    double s_min = 1e18;
+    for (int k = 0; k <= steps; ++k) {
+      const double t = k * kPredictionStep;
+      if (k > 0) {
+        const double turn = std::clamp(track.yaw_rate * kPredictionStep,
+                                       -kMaxPredictedTurn - turned, kMaxPredictedTurn - turned);
+        turned += turn;
+        heading += turn;
+        const double v_next = std::max(v + braking * kPredictionStep, 0.0);
+        const double step = 0.5 * (v + v_next) * kPredictionStep;
+        v = v_next;
+        x += std::cos(heading) * step;
+        y += std::sin(heading) * step;
+      }
+      const Vec2 forward{std::cos(heading), std::sin(heading)};
+      const Vec2 left{-forward.y, forward.x};
+      bool hit = false;
+      for (size_t i = start; i < end && i < points.size(); ++i) {
+        const Vec2 d = bypass_.Shifted(route, i) - Vec2{x, y};
+        if (std::abs(d.x) + std::abs(d.y) > along_reach + side_reach + 1.0) continue;
+        if (std::abs(Dot(d, forward)) < along_reach && std::abs(Dot(d, left)) < side_reach) {
+          hit = true;
+          s_min = std::min(s_min, arc_[i]);
+        }
+      }
+      if (hit) {
+        if (t_in < 0.0) t_in = t;
+        t_out = t;
+      } else if (t_in >= 0.0) {
+        break;
+      }
+      if (v <= 0.0) {
+        if (t_in >= 0.0) t_out = params_.conflict_horizon;  // stops in the ego's path
+        break;
+      }
+    }
+    if (t_in < 0.0) continue;
+    const double d_front = s_min - s_ego - ego_half_length;
+    if (d_front <= 0.0) continue;  // the ego is in the conflict area already: clear it
+    const double d_clear = d_front + ego.length + 2.0 * ego_half_width;
+    const double top = std::max(desired_speed, 1.0);
+    const double t_ego_in = TravelTime(d_front, speed, kEgoAcceleration, top);
+    const double t_ego_out = TravelTime(d_clear, speed, kEgoAcceleration, top);
+    // Once giving way to an actor, keep doing so until it is clearly clear (no flicker).
+    const bool was_yielding =
+        std::find(yielding_.begin(), yielding_.end(), actor.id) != yielding_.end();
+    const double m = margin + (was_yielding ? kHysteresis : 0.0);
+    if (t_in - m > t_ego_out || t_out + m < t_ego_in) continue;
+    const double room = d_front - kStopBeforeConflict;
+    if (room < speed * speed / (2.0 * kYieldBraking) && t_in > t_ego_in) {
+      continue;  // too late to stop, and the ego gets there first: go on through
+    }
+    const double gap = std::max(room, 0.0) + params_.min_gap;
+    yielding.push_back(actor.id);
+    if (gap < leader.gap) leader = {gap, 0.0};
+  }
+  yielding_ = std::move(yielding);
+  return leader;
+}
+
+}  // namespace loopbench::agents
