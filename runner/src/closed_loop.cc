@@ -428,6 +428,7 @@ struct ClosedLoop::Impl {
       observation.actors = &world->actors();
       observation.stop_lines = &episode.header.stop_lines;
       observation.signals = &signals;
+      observation.stop_signs = &episode.header.stop_signs;
     }
     if (cameras) {
       cameras->command = observation.command;
