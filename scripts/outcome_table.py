@@ -24,8 +24,16 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_EXPLAINED = os.path.join(ROOT, "scenarios", "suites", "bench2drive220_blind_passes.md")
 # Statuses of routes that did not run or could not finish for the harness's reasons.
-NOT_RUN = ("Failed - Scenario refused", "Failed - Simulation crashed", "Failed - TickRuntime",
-           "Failed - Agent crashed", "Failed - Agent couldn't be set up")
+NOT_RUN = ("Failed - Scenario refused", "Failed - Simulation crashed",
+           "Failed - Agent couldn't be set up")
+
+
+def not_run(record):
+    # "Failed - TickRuntime" is also the route's game-time limit (a driving outcome); only a
+    # worker killed on the wall clock leaves it with no game time.
+    if record["status"] == "Failed - TickRuntime":
+        return not record.get("meta", {}).get("duration_game")
+    return record["status"] in NOT_RUN
 
 
 def records(folder):
@@ -79,7 +87,7 @@ def main():
     for name, run in ((args.careful, careful), (args.blind, blind)):
         for rs in run.values():
             for r in rs:
-                if r["status"] in NOT_RUN:
+                if not_run(r):
                     problems.append(f"{r['route_id']} did not run in {name}: {r['status']}")
     print(f"| type | routes | {args.careful.rstrip('/').split('/')[-1]} DS | SR | "
           f"{args.blind.rstrip('/').split('/')[-1]} DS | SR | blind fails | flag |")
