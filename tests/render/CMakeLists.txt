@@ -16,3 +16,7 @@ loopbench_add_test(render_visibility_dos_test SOURCES visibility_dos_test.cc
   DEPS loopbench::render loopbench::scenarios loopbench::routes LABEL unit)
 target_include_directories(render_visibility_dos_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/scenarios)
 add_dependencies(render_visibility_dos_test loopbench_towns)
+# loopbench run --visibility end to end (a DOS_04 case in a worker, SUMO in process).
+loopbench_add_test(render_visibility_run_test SOURCES visibility_run_test.cc
+  DEPS loopbench::runner LABEL integration)
+add_dependencies(render_visibility_run_test loopbench_towns)
