@@ -17,6 +17,7 @@
 #include "loopbench/sim/world.h"
 
 #include "contact_detector.h"  // sim's private Box2D bridge, benchmarked on its own
+#include "sumo_traffic.h"      // sim's private libsumo bridge, likewise
 
 namespace loopbench {
 namespace {
@@ -197,6 +198,111 @@ void BM_SimControllers(benchmark::State& state) {
       static_cast<double>(context.poses()) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_SimControllers)->Unit(benchmark::kMicrosecond);
+
+// ---------------------------------------------------------------------------------------------
+// The kBench2Drive background (BackgroundActivity's density near the ego) on the same route.
+
+sim::WorldParams Bench2DriveParams(int pedestrians) {
+  sim::WorldParams params = RouteParams();
+  params.background_mode = sim::BackgroundMode::kBench2Drive;
+  params.background_pedestrians = pedestrians;
+  return params;
+}
+
+void RunBench2Drive(benchmark::State& state, bool scenario, int pedestrians) {
+  std::unique_ptr<sim::World> world;
+  auto restart = [&] {
+    world.reset();
+    world = std::make_unique<sim::World>(Bench2DriveParams(pedestrians));
+    if (scenario) AddScenario(world.get());
+  };
+  restart();
+  std::size_t actors = 0;
+  for (auto _ : state) {
+    world->Step(Drive(world->ego()));
+    actors += world->actors().size();
+    if (world->ego().pose.position.y > kEndY || world->tick() >= 2000) {
+      state.PauseTiming();
+      restart();
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["actors"] = static_cast<double>(actors) /
+                             static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+}
+
+/// The whole World::Step with the kBench2Drive background and the scenario's flow and walker.
+void BM_SimTickBench2Drive(benchmark::State& state) { RunBench2Drive(state, true, 0); }
+BENCHMARK(BM_SimTickBench2Drive)->Unit(benchmark::kMicrosecond);
+
+/// The same without the scenario.
+void BM_SimTickBench2DriveNoControllers(benchmark::State& state) {
+  RunBench2Drive(state, false, 0);
+}
+BENCHMARK(BM_SimTickBench2DriveNoControllers)->Unit(benchmark::kMicrosecond);
+
+/// With 20 SUMO pedestrians near the ego as well (town01_grid has sidewalks and crossings).
+void BM_SimTickBench2DrivePedestrians(benchmark::State& state) { RunBench2Drive(state, true, 20); }
+BENCHMARK(BM_SimTickBench2DrivePedestrians)->Unit(benchmark::kMicrosecond);
+
+/// SUMO alone (sim's SumoTraffic: the mirrored ego, one simulation step, reading the traffic
+/// back, the density rules) with the ego moved along the route at the cruise speed.
+void BM_SimSumoBench2Drive(benchmark::State& state) {
+  const sim::WorldParams world = Bench2DriveParams(0);
+  sim::SumoTrafficParams params;
+  params.net_file = world.net_file;
+  params.seed = world.seed;
+  params.ego_start = world.ego_start;
+  params.ego_route = world.ego_route;
+  params.density = true;
+  std::uint32_t next_id = 1;
+  auto traffic = std::make_unique<sim::SumoTraffic>(params, [&] { return ActorId{next_id++}; });
+  Pose2 ego = world.ego_start;
+  for (auto _ : state) {
+    ego.position.y += kCruise * kTickSeconds;
+    if (ego.position.y > kEndY) {
+      state.PauseTiming();
+      traffic.reset();
+      traffic = std::make_unique<sim::SumoTraffic>(params, [&] { return ActorId{next_id++}; });
+      ego = world.ego_start;
+      state.ResumeTiming();
+    }
+    traffic->SetEgo(ego, kCruise);
+    traffic->Step();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SimSumoBench2Drive)->Unit(benchmark::kMicrosecond);
+
+/// Box2D contacts over the actors of the kBench2Drive route at tick 300 (with the scenario).
+void BM_SimContactsBench2Drive(benchmark::State& state) {
+  static const Snapshot snapshot = [] {
+    sim::World world(Bench2DriveParams(0));
+    AddScenario(&world);
+    for (int tick = 0; tick < 300; ++tick) world.Step(Drive(world.ego()));
+    return Snapshot{world.ego(), world.actors()};
+  }();
+  sim::ContactDetector detector(snapshot.ego.pose.position);
+  std::vector<sim::Footprint> footprints;
+  for (const ActorView& actor : snapshot.actors) {
+    footprints.push_back(
+        sim::Footprint{actor.id, actor.kind, actor.pose, actor.length, actor.width});
+  }
+  const sim::Footprint ego{ActorId{}, ActorKind::kVehicle, snapshot.ego.pose, snapshot.ego.length,
+                           snapshot.ego.width};
+  std::int64_t tick = 0;
+  for (auto _ : state) {
+    const double shift = 0.01 * static_cast<double>(tick++ % 100);
+    for (std::size_t i = 0; i < footprints.size(); ++i) {
+      footprints[i].pose.position = snapshot.actors[i].pose.position + Vec2{0.0, shift};
+    }
+    benchmark::DoNotOptimize(detector.Update(ego, footprints));
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["actors"] = static_cast<double>(footprints.size());
+}
+BENCHMARK(BM_SimContactsBench2Drive)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace loopbench

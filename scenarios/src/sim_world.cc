@@ -104,6 +104,11 @@ class SimWorld : public ScenarioWorld {
     } else if (name == "switch_route_sources") {
       world_.SetBackgroundSpawning(hook.words.contains("enabled") &&
                                    hook.words.at("enabled") == "true");
+    } else if (name == "change_opposite_behavior") {
+      // The kBench2Drive background's opposite-lane sources (distances not modelled).
+      if (hook.words.contains("active")) {
+        world_.SetOppositeBackground(hook.words.at("active") == "true");
+      }
     } else if (name == "leave_crossing_space") {
       if (hook.points.contains("point")) world_.ClearBackground(hook.points.at("point"), 20.0);
     } else if (name == "reset") {
@@ -111,13 +116,14 @@ class SimWorld : public ScenarioWorld {
       world_.StopVehicles(true, false);
       world_.StopVehicles(false, false);
       world_.SetBackgroundSpawning(true);
+      world_.SetOppositeBackground(true);
       for (const Vec2& centre : frozen_entries_) {
         world_.FreezeEntries(centre, 2 * kJunctionRadius, false);
       }
       frozen_entries_.clear();
       Reopen();
     }
-    // change_road_behavior, change_opposite_behavior, extend_road_exit: nothing in sim yet.
+    // change_road_behavior, extend_road_exit: nothing in sim yet.
   }
 
  private:

@@ -70,10 +70,11 @@ constexpr double kEntrySpawnGap = 15.0;    // m
 constexpr int kEntryMaxAlive = 6;          // cars per source
 constexpr int kJunctionMinIncoming = 3;    // edges in: a real junction, not a road joint
 
-constexpr double kFreeFar = 100.0;       // m; cars that left the ego's road go beyond it
-constexpr double kSpawnClearance = 5.0;  // m of free gap around a spawned car in its lane
-constexpr double kSpawnLateral = 2.0;    // m; actors nearer the lane centre block it
-constexpr double kCarLength = 5.0;       // m, SUMO's default passenger car
+constexpr double kFreeFar = 100.0;              // m; cars that left the ego's road go beyond it
+constexpr double kSpawnClearance = 5.0;         // m of free gap around a spawned car in its lane
+constexpr double kSpawnLateral = 2.0;           // m; actors nearer the lane centre block it
+constexpr double kCarLength = 5.0;              // m, SUMO's default passenger car
+constexpr double kInsertionDeceleration = 4.5;  // m/s^2, SUMO's default passenger decel
 
 // Pedestrians.
 constexpr std::int64_t kPedestrianUpdateSteps = 20;  // 1 s
@@ -352,9 +353,15 @@ ActorId SumoTraffic::SpawnDensityCar(const std::string& edge, int lane_index, do
     libsumo::Route::add(route_id, route);
     // Road cars start at the ego's pace (a faster one behind would pass it before the next
     // update slows it); the others as fast as is safe there.
+    std::string speed = "max";
+    if (role == Role::kRoad) {
+      // Unless it could not stop before the lane's end at that speed (SUMO refuses then).
+      const double v = density_.ego_speed;
+      const double room = libsumo::Lane::getLength(LaneOf(edge, lane_index)) - pos;
+      if (room > v * v / (2.0 * kInsertionDeceleration) + kCarLength) speed = std::to_string(v);
+    }
     libsumo::Vehicle::add(sumo_id, route_id, kDefaultType, "now", std::to_string(lane_index),
-                          std::to_string(pos),
-                          role == Role::kRoad ? std::to_string(density_.ego_speed) : "max");
+                          std::to_string(pos), speed);
     if (role == Role::kRoad) libsumo::Vehicle::setLaneChangeMode(sumo_id, kRoadLaneChangeMode);
   } catch (const libsumo::TraCIException&) {
     return ActorId{};  // SUMO refused the spot: the next update tries again
