@@ -28,3 +28,7 @@ add_test(NAME scenario_bench2drive220_outcomes
   COMMAND ${LOOPBENCH_OUTCOMES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench2drive220_outcomes_test.py
           $<TARGET_FILE:loopbench> ${CMAKE_BINARY_DIR}/bench2drive220_outcomes)
 set_tests_properties(scenario_bench2drive220_outcomes PROPERTIES LABELS long TIMEOUT 3600)
+# Long: dos100 with lane-follow and the expert: the blind baseline hits the hidden actors.
+loopbench_add_test(scenario_dos100_outcomes_test SOURCES dos_outcomes_test.cc
+  DEPS loopbench::runner loopbench::metrics LABEL long)
+add_dependencies(scenario_dos100_outcomes_test loopbench_towns)

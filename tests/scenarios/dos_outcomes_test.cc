@@ -1,0 +1,54 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// Issue 9 item 6 (long: the whole dos100 suite twice): a planner blind to what it cannot see
+// pays for it. The lane-follow baseline hits the hidden actor in most DOS_01 and DOS_04 cases
+// (the geometry and timing put it in a blind ego's path); the expert hits no walker.
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "loopbench/runner/suite_runner.h"
+
+namespace loopbench::runner {
+namespace {
+
+/// Per DOS type, the routes with a collision of `key` (collisions_pedestrian / _vehicle).
+std::map<std::string, int> Collisions(const RunSummary& run, const std::string& key) {
+  std::map<std::string, int> per_type;
+  for (const metrics::RouteRecord& record : run.records) {
+    const auto found = record.infractions.find(key);
+    const std::string type = record.scenario_type.substr(0, 6);
+    per_type[type] += found != record.infractions.end() && !found->second.empty() ? 1 : 0;
+  }
+  return per_type;
+}
+
+RunSummary RunDos100(const std::string& agent) {
+  RunOptions options;
+  options.suite = (std::filesystem::path(LOOPBENCH_SOURCE_DIR) / "scenarios/suites/dos100.yaml");
+  options.agent = agent;
+  options.workers = 2;
+  options.overwrite = true;
+  options.out_dir = std::filesystem::temp_directory_path() / ("loopbench_dos100_" + agent);
+  RunSummary run = RunSuite(options);
+  std::filesystem::remove_all(options.out_dir);
+  return run;
+}
+
+TEST(Dos100Outcomes, LaneFollowHitsMostHiddenActorsTheExpertNoWalker) {
+  const RunSummary blind = RunDos100("lane-follow");
+  ASSERT_EQ(blind.records.size(), 100u);
+  EXPECT_GT(Collisions(blind, "collisions_pedestrian")["DOS_01"], 12);  // of 25
+  EXPECT_GT(Collisions(blind, "collisions_vehicle")["DOS_04"], 12);
+
+  const RunSummary expert = RunDos100("expert");
+  ASSERT_EQ(expert.records.size(), 100u);
+  const auto walkers = Collisions(expert, "collisions_pedestrian");
+  EXPECT_EQ(walkers.at("DOS_01"), 0);
+  EXPECT_EQ(walkers.at("DOS_02"), 0);
+}
+
+}  // namespace
+}  // namespace loopbench::runner
