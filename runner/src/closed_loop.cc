@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
+#include <tuple>
 
 #include "loopbench/agents/route_navigator.h"
 #include "loopbench/common/error.h"
@@ -187,6 +189,9 @@ struct CameraState {
   std::vector<CameraImage> video_images;
   std::vector<Vec2> ego_trail;
   std::vector<std::string> infractions;
+  /// evaluator.Details() entries already looked at (key, tick, message): the list is in the
+  /// record's order, grouped by criterion, so new entries are not simply the last ones.
+  std::set<std::tuple<std::string, Tick, std::string>> details_seen;
   RoadOption command{RoadOption::kLaneFollow};
 };
 
@@ -357,10 +362,16 @@ struct ClosedLoop::Impl {
     const EgoState& ego = world->ego();
     state.ego_trail.push_back(ego.pose.position);
     const std::vector<metrics::InfractionDetail> details = evaluator.Details();
-    const bool infraction_now = details.size() > state.infractions.size();
-    for (std::size_t i = state.infractions.size(); i < details.size(); ++i) {
-      state.infractions.push_back(InfractionText(details[i]));
+    // Stills, the red frame and the overlay's list only for real infractions, not for the
+    // periodic min-speed entries.
+    std::string still_key;  // the first new one names the still
+    for (const metrics::InfractionDetail& detail : details) {
+      if (!state.details_seen.emplace(detail.key, detail.tick, detail.message).second) continue;
+      if (!render::InfractionWantsStill(detail.key)) continue;
+      state.infractions.push_back(InfractionText(detail));
+      if (still_key.empty()) still_key = detail.key;
     }
+    const bool infraction_now = !still_key.empty();
     render::BevFrame frame;
     frame.centre = ego.pose.position;
     frame.ego = ego;
@@ -384,9 +395,14 @@ struct ClosedLoop::Impl {
       const render::BgrImage mosaic = render::ComposeMosaic(images, bev, overlay, layout);
       state.writer->Write(mosaic);
       if (infraction_now) {
-        render::WritePng(state.video.dir / (state.video.stem + "_infraction_" +
-                                            std::to_string(world->tick()) + ".png"),
-                         mosaic);
+        // <route>_infraction_<tick>_<key>.png, e.g. r1_infraction_812_collisions_vehicle.png.
+        std::string name = state.video.stem;
+        name += "_infraction_";
+        name += std::to_string(world->tick());
+        name += "_";
+        name += still_key;
+        name += ".png";
+        render::WritePng(state.video.dir / name, mosaic);
       }
     } catch (const std::exception& error) {
       throw SimulationError(std::string("video: ") + error.what());

@@ -124,12 +124,17 @@ TEST(CameraLoop, VideoRunWritesAviAndInfractionStillsAndKeepsTheScores) {
   std::string magic(4, '\0');
   in.read(magic.data(), 4);
   EXPECT_EQ(magic, "RIFF");
-  int stills = 0;
+  // Stills only for real infractions (named <route>_infraction_<tick>_<key>.png): the
+  // collision with the parked car has one, the periodic min-speed entries none.
+  int collision_stills = 0;
   for (const auto& file : std::filesystem::directory_iterator(routes)) {
     const std::string name = file.path().filename().string();
-    if (name.rfind("blocked_infraction_", 0) == 0 && file.path().extension() == ".png") ++stills;
+    if (file.path().extension() != ".png") continue;
+    EXPECT_EQ(name.rfind("blocked_infraction_", 0), 0u) << name;
+    EXPECT_EQ(name.find("min_speed"), std::string::npos) << name;
+    if (name.find("_collisions_vehicle.png") != std::string::npos) ++collision_stills;
   }
-  EXPECT_GE(stills, 1);
+  EXPECT_GE(collision_stills, 1);
   EXPECT_FALSE(std::filesystem::exists(base / "plain" / "routes" / "blocked.avi"));
 
   const auto read = [](const std::filesystem::path& file) {
