@@ -125,7 +125,8 @@ TEST_F(ParallelRunTest, OneAndTwoWorkersWriteIdenticalFilesInSuiteOrder) {
   EXPECT_EQ(Differences(ResultFiles(Dir("reference")), ResultFiles(Dir("one_worker"))), "");
   const auto files = ResultFiles(Dir("reference"));
   for (const char* name : {"checkpoint.json", "merged.json", "leaderboard.md", "manifest.json",
-                           "routes/east.json", "routes/left.json", "routes/south_east.json"}) {
+                           "routes/east.json", "routes/left.json", "routes/south_east.json",
+                           "merged_ability.json", "merged_efficiency_comfort.json"}) {
     EXPECT_TRUE(files.count(name)) << name;
   }
 
