@@ -461,22 +461,21 @@ void WriteMerged(const std::filesystem::path& file, const std::vector<RouteRecor
 }
 
 namespace {
-/// (route number, repetition) of "RouteScenario_<N>_rep<R>", or nullopt for another form.
+/// (route number, repetition) of Bench2Drive's "RouteScenario_<N>_rep<R>", or nullopt for
+/// another form (loopbench's named routes, "RouteScenario_Accident_1_rep0", keep file order).
 std::optional<std::pair<long long, long long>> RouteNumber(const std::string& route_id) {
-  const std::size_t rep = route_id.rfind("_rep");
-  if (rep == std::string::npos || rep == 0) return std::nullopt;
-  const std::size_t start = route_id.rfind('_', rep - 1);
-  if (start == std::string::npos || start + 1 >= rep) return std::nullopt;
+  constexpr std::string_view kPrefix = "RouteScenario_";
+  const std::string_view id(route_id);
+  if (id.substr(0, kPrefix.size()) != kPrefix) return std::nullopt;
+  const std::size_t rep = id.find("_rep", kPrefix.size());
+  if (rep == std::string_view::npos) return std::nullopt;
   const auto digits = [](std::string_view text) {
-    return !text.empty() &&
+    return !text.empty() && text.size() <= 15 &&
            std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
   };
-  const std::string_view id(route_id);
-  const std::string_view number = id.substr(start + 1, rep - start - 1);
+  const std::string_view number = id.substr(kPrefix.size(), rep - kPrefix.size());
   const std::string_view repetition = id.substr(rep + 4);
-  if (!digits(number) || !digits(repetition) || number.size() > 15 || repetition.size() > 15) {
-    return std::nullopt;
-  }
+  if (!digits(number) || !digits(repetition)) return std::nullopt;
   return std::make_pair(std::stoll(std::string(number)), std::stoll(std::string(repetition)));
 }
 

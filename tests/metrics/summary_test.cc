@@ -86,6 +86,26 @@ TEST(Summarise, MergedFileKeepsTheCheckpointSum) {
   EXPECT_EQ(Summarise(read, 3).driving_score, ((0.1 + 0.2) + 0.3) / 3);
 }
 
+// Named routes (loopbench's "RouteScenario_Accident_1_rep0") have no route number: after the
+// numbered ones, in file order.
+TEST(Summarise, MergedFileNamedRoutesKeepFileOrder) {
+  std::vector<RouteRecord> records = {Record("RouteScenario_Accident_1_rep0", "Completed", 1, 1),
+                                      Record("RouteScenario_Accident_2_rep0", "Completed", 1, 1),
+                                      Record("RouteScenario_5_rep0", "Completed", 1, 1)};
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "loopbench_summary_named_test.json";
+  WriteMerged(file, records, 3);
+  const std::vector<RouteRecord> read = ReadRecords(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(read.size(), 3u);
+  // File order (descending strings): Accident_2, Accident_1, 5.
+  EXPECT_EQ(read[0].route_id, "RouteScenario_Accident_2_rep0");
+  EXPECT_EQ(read[0].index, 1);
+  EXPECT_EQ(read[1].index, 2);
+  EXPECT_EQ(read[2].route_id, "RouteScenario_5_rep0");
+  EXPECT_EQ(read[2].index, 0);
+}
+
 TEST(Summarise, NoRecords) {
   const SuiteSummary summary = Summarise({}, 220);
   EXPECT_DOUBLE_EQ(summary.driving_score, 0.0);
