@@ -281,8 +281,8 @@ bool IsImportedRouteSuite(const YAML::Node& root) {
 
 Suite LoadImportedRouteSuite(const std::filesystem::path& file, const YAML::Node& root) {
   RequireKeys(file, root,
-              {"name", "seed", "background_vehicles", "criteria", "carla_towns", "carla_xodr",
-               "bench2drive_routes", "dos_routes"},
+              {"name", "seed", "background_vehicles", "background", "background_pedestrians",
+               "criteria", "carla_towns", "carla_xodr", "bench2drive_routes", "dos_routes"},
               "a suite of route files");
   const auto relative = [&](const YAML::Node& node, const std::string& what) {
     const std::filesystem::path path = Text(file, node, what);
@@ -315,6 +315,17 @@ Suite LoadImportedRouteSuite(const std::filesystem::path& file, const YAML::Node
   options.towns.dir = relative(root["carla_towns"], "carla_towns");
   if (root["carla_xodr"]) options.towns.xodr_dir = relative(root["carla_xodr"], "carla_xodr");
 
+  if (root["background"]) {
+    options.background_mode = Text(file, root["background"], "background");
+    if (options.background_mode != "random" && options.background_mode != "bench2drive") {
+      Fail(file, root["background"],
+           "unknown background '" + options.background_mode + "' (random, bench2drive)");
+    }
+  }
+  if (root["background_pedestrians"]) {
+    options.background_pedestrians =
+        static_cast<int>(Number(file, root["background_pedestrians"], "background_pedestrians"));
+  }
   Suite suite;
   if (root["bench2drive_routes"]) {
     suite =
@@ -335,6 +346,10 @@ Suite LoadImportedRouteSuite(const std::filesystem::path& file, const YAML::Node
     suite = LoadDosRoutes(files, options);
   }
   suite.file = file;
+  for (EpisodeSpec& episode : suite.episodes) {
+    episode.background_mode = options.background_mode;
+    episode.background_pedestrians = options.background_pedestrians;
+  }
   return suite;
 }
 

@@ -42,6 +42,8 @@ struct RouteImportOptions {
   std::uint64_t seed{0};
   int background_vehicles{0};
   std::string criteria_profile{"bench2drive"};
+  std::string background_mode{"random"};  ///< EpisodeSpec::background_mode.
+  int background_pedestrians{0};          ///< EpisodeSpec::background_pedestrians.
   CarlaTowns towns;
 };
 
