@@ -11,8 +11,10 @@
 //                  planner maps them: no copy.
 //   ProcessCopy    readback into CameraImage::bgra, then copied into the shared memory (what
 //                  a harness that does not lend the buffers gets; the path before RenderInto).
+//   StepOnly_*     the Step alone (pixels already in place), in-process and process.
 //   Readback_*     the readback alone, to either destination.
-// Per-step overhead of the process path = Process - InProcess.
+// Per-step overhead of the process path = Process - InProcess, or, with less noise on a loaded
+// machine, (StepOnly_Process - StepOnly_InProcess) + (Readback_SharedMemory - Readback_Vectors).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -89,9 +91,10 @@ void Prepare(StepInputs& tick, bool with_pixels) {
   for (const CameraImage& image : tick.images) tick.observation.cameras.push_back(&image);
 }
 
-/// One tick: the readback of every camera to where the planner gets its pixels, then (when
-/// `step`) the planner's Step.
-void Run(benchmark::State& state, agents::Planner& planner, bool lend, bool step = true) {
+/// One tick: the readback of every camera to where the planner gets its pixels (when
+/// `readback`), then the planner's Step (when `step`).
+void Run(benchmark::State& state, agents::Planner& planner, bool lend, bool readback = true,
+         bool step = true) {
   const auto& frames = Frames();
   StepInputs tick;
   Prepare(tick, !lend);
@@ -105,7 +108,7 @@ void Run(benchmark::State& state, agents::Planner& planner, bool lend, bool step
   Tick count = 0;
   for (auto _ : state) {
     tick.observation.tick = ++count;
-    for (std::size_t c = 0; c < frames.size(); ++c) {
+    for (std::size_t c = 0; readback && c < frames.size(); ++c) {
       void* to = lend ? static_cast<void*>(buffers[c].data())
                       : static_cast<void*>(tick.images[c].bgra.data());
       std::memcpy(to, frames[c].data(), frames[c].size());  // the readback
@@ -140,17 +143,31 @@ void BM_SixCameraStep_ProcessCopy(benchmark::State& state) {
 }
 BENCHMARK(BM_SixCameraStep_ProcessCopy)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
+// The Step alone, the images' pixels already where the planner reads them: what the process
+// path adds, free of the readback's memory traffic (and of its noise on a loaded machine).
+void BM_SixCameraStepOnly_InProcess(benchmark::State& state) {
+  PixelReader planner;
+  Run(state, planner, false, false, true);
+}
+BENCHMARK(BM_SixCameraStepOnly_InProcess)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void BM_SixCameraStepOnly_Process(benchmark::State& state) {
+  auto planner = PythonPixelReader();
+  Run(state, *planner, true, false, true);
+}
+BENCHMARK(BM_SixCameraStepOnly_Process)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
 // The readback alone, into the images' vectors and into the planner's shared memory: whether
 // the destination itself costs anything.
 void BM_SixCameraReadback_Vectors(benchmark::State& state) {
   auto planner = PythonPixelReader();
-  Run(state, *planner, false, false);
+  Run(state, *planner, false, true, false);
 }
 BENCHMARK(BM_SixCameraReadback_Vectors)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_SixCameraReadback_SharedMemory(benchmark::State& state) {
   auto planner = PythonPixelReader();
-  Run(state, *planner, true, false);
+  Run(state, *planner, true, true, false);
 }
 BENCHMARK(BM_SixCameraReadback_SharedMemory)->Unit(benchmark::kMicrosecond)->UseRealTime();
 

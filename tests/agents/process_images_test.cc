@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -116,10 +117,82 @@ TEST(ProcessImages, ImagesThatComeWithPixelsAreStillCopiedIn) {
   EXPECT_EQ(ProcessPlannerDebug(*planner), Expected(images));
 }
 
+/// Writes a frame into the lent buffers as RenderInto would, and points the observation at
+/// pixel-less images of the rig.
+void LendFrame(const std::vector<CameraSpec>& rig, const std::vector<std::span<std::byte>>& buffers,
+               int frame, std::vector<CameraImage>& images, Observation& observation) {
+  images.assign(rig.size(), {});
+  observation.cameras.clear();
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    images[c].id = rig[c].id;
+    images[c].width = rig[c].width;
+    images[c].height = rig[c].height;
+    for (std::size_t i = 0; i < buffers[c].size(); ++i) {
+      buffers[c][i] = static_cast<std::byte>(i * 13 + c * 7 + static_cast<std::size_t>(frame));
+    }
+    observation.cameras.push_back(&images[c]);
+  }
+}
+
+/// As Expected, from the lent buffers.
+std::string ExpectedLent(const std::vector<CameraSpec>& rig,
+                         const std::vector<std::span<std::byte>>& buffers) {
+  std::vector<CameraImage> copies(rig.size());
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    copies[c].id = rig[c].id;
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(buffers[c].data());
+    copies[c].bgra.assign(bytes, bytes + buffers[c].size());
+  }
+  return Expected(copies);
+}
+
+TEST(ProcessImages, APlannerThatFailsWithLentImagesGivesItsStatusAndTheNextRouteSeesThemAgain) {
+  ProcessPlannerOptions options;
+  options.setup_timeout = 20.0;
+  options.step_timeout = 1.0;
+  struct Case {
+    const char* mode;
+    const char* says;
+  };
+  for (const Case& c : {Case{"exit", "exited with status 3"}, Case{"hang", "did not answer step 2"},
+                        Case{"garbage", "malformed message"}}) {
+    auto planner = MakeProcessPlanner(
+        std::string("PLANNER_CAMERA_SIZE=16x8 PLANNER_FAIL=") + c.mode + " " + ChecksumPlanner(),
+        options);
+    const std::vector<CameraSpec> rig = planner->sensors().cameras;
+    planner->Reset(0);
+    const std::vector<std::span<std::byte>> buffers = planner->ImageBuffers();
+    ASSERT_EQ(buffers.size(), rig.size()) << c.mode;
+    std::vector<CameraImage> images;
+    Observation observation;
+    LendFrame(rig, buffers, 1, images, observation);
+    planner->Step(observation);
+    EXPECT_EQ(ProcessPlannerDebug(*planner), ExpectedLent(rig, buffers)) << c.mode;
+    LendFrame(rig, buffers, 2, images, observation);
+    std::string message = "(no error)";
+    try {
+      planner->Step(observation);
+    } catch (const std::exception& error) {
+      message = error.what();
+    }
+    EXPECT_NE(message.find(c.says), std::string::npos) << c.mode << ": " << message;
+    // The next route starts the process again; the memory it lends is the same.
+    planner->Reset(1);
+    const std::vector<std::span<std::byte>> again = planner->ImageBuffers();
+    ASSERT_EQ(again.size(), buffers.size()) << c.mode;
+    for (std::size_t k = 0; k < again.size(); ++k) {
+      EXPECT_EQ(again[k].data(), buffers[k].data()) << c.mode;
+      EXPECT_EQ(again[k].size(), buffers[k].size()) << c.mode;
+    }
+    LendFrame(rig, buffers, 3, images, observation);
+    planner->Step(observation);
+    EXPECT_EQ(ProcessPlannerDebug(*planner), ExpectedLent(rig, buffers)) << c.mode;
+  }
+}
+
 TEST(ProcessImages, ARigTheHarnessWillRefuseGetsNoBuffers) {
-  EXPECT_TRUE(MakeProcessPlanner("PLANNER_CAMERA_SIZE=0x0 " + ChecksumPlanner())
-                  ->ImageBuffers()
-                  .empty());
+  EXPECT_TRUE(
+      MakeProcessPlanner("PLANNER_CAMERA_SIZE=0x0 " + ChecksumPlanner())->ImageBuffers().empty());
 }
 
 }  // namespace
