@@ -14,7 +14,13 @@ using expert::IndexAt;
 using expert::Project;
 using expert::RouteProjection;
 
-void ExpertPlanner::PlanBypass(const Observation& observation) {
+namespace {
+constexpr double kSlowCyclist = 5.0;        // m/s: slower cyclists in the lane are passed
+constexpr double kCyclistPassRange = 25.0;  // m: from this close
+constexpr double kAbortRoom = 5.0;  // m behind a cyclist within which a pass is no longer given up
+}  // namespace
+
+void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
   const DenseRoute& route = *observation.dense_route;
   const auto& points = route.points;
   const EgoState& ego = observation.ego;
@@ -34,9 +40,14 @@ void ExpertPlanner::PlanBypass(const Observation& observation) {
   const auto& actors = *observation.actors;
   for (size_t a = 0; a < actors.size(); ++a) {
     const ActorView& actor = actors[a];
-    // Only the scenario's stopped obstacles: background traffic queues and starts again.
+    // Only the scenario's stopped obstacles (background traffic queues and starts again),
+    // once they have held the ego up, and slow cyclists, which are passed as soon as reached.
     if (actor.background || actor.kind == ActorKind::kPedestrian) continue;
-    if (Norm(actor.velocity) > 0.3) continue;
+    const double actor_speed = Norm(actor.velocity);
+    const bool slow_cyclist = actor.subtype == ActorSubtype::kBicycle &&
+                              actor_speed < kSlowCyclist &&
+                              Distance(actor.pose.position, ego.pose.position) < kCyclistPassRange;
+    if (!slow_cyclist && (!held || actor_speed > 0.3)) continue;
     if (Distance(actor.pose.position, ego.pose.position) > params_.bypass_detect_range + 20.0) {
       continue;
     }
@@ -49,6 +60,11 @@ void ExpertPlanner::PlanBypass(const Observation& observation) {
                               actor.width / 2.0 * std::abs(std::sin(relative));
     Blocker b{a, arc_[p.index] + p.local.x - half_along, arc_[p.index] + p.local.x + half_along,
               p.local.y - half_lateral, p.local.y + half_lateral};
+    if (actor_speed > 0.3) {
+      // A moving cyclist goes on while the ego passes: stay out until past where it will be.
+      const double closing = std::max(params_.bypass_speed - actor_speed, 1.0);
+      b.s_last += actor_speed * (b.s_last - s_ego + ego.length + params_.bypass_ramp) / closing;
+    }
     // Only what the leader search would stop for: elsewhere the route already clears it.
     const double reach = params_.corridor_half_width + actor.width / 2.0;
     bool in_corridor = false;
@@ -100,6 +116,10 @@ void ExpertPlanner::PlanBypass(const Observation& observation) {
   }
   if (BypassIsClear(observation, profile, cluster)) {
     bypass_ = profile;
+    passing_.clear();
+    for (const size_t a : cluster) {
+      if (Norm(actors[a].velocity) > 0.3) passing_.push_back(actors[a].id);
+    }
   } else {
     waiting_for_gap_ = true;
     wait_index_ = profile.full_start;
@@ -124,6 +144,8 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
   const size_t first = start > 40 ? start - 40 : 0;
   const size_t last = IndexAt(arc_, s_exit + 150.0) + 1;
   const auto& actors = *observation.actors;
+  const bool passing_movers = std::any_of(cluster.begin(), cluster.end(),
+                                          [&](size_t c) { return Norm(actors[c].velocity) > 0.3; });
   for (size_t a = 0; a < actors.size(); ++a) {
     if (std::find(cluster.begin(), cluster.end(), a) != cluster.end()) continue;
     const ActorView& actor = actors[a];
@@ -138,6 +160,9 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
     if (along < -0.5) {
       if (s_actor < s_ego - 5.0) continue;  // already past us
       // Oncoming: it must still be beyond the exit when the ego gets there.
+      // Passing a moving cyclist takes longer than modelled and may be stretched: only with
+      // no oncoming car in sight.
+      if (passing_movers) return false;
       if (s_actor + along * (t_exit + 1.5) < s_exit + 10.0) return false;
     } else if (along <= 0.5) {
       if (s_actor > s_ego - 5.0 && s_actor < s_exit + 10.0) return false;
@@ -147,6 +172,44 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
     }
   }
   return true;
+}
+
+void ExpertPlanner::KeepBypassPastMovers(const Observation& observation) {
+  if (bypass_.offset == 0.0 || passing_.empty() || observation.actors == nullptr) return;
+  const DenseRoute& route = *observation.dense_route;
+  const size_t start = follower_.index();
+  const double s_ego = arc_[start];
+  const size_t last = IndexAt(arc_, s_ego + 60.0) + 1;
+  double s_needed = -1e9;
+  double s_rear = 1e9;  // m of arc of the nearest passed cyclist's rear
+  std::vector<size_t> cluster;
+  const auto& actors = *observation.actors;
+  for (size_t a = 0; a < actors.size(); ++a) {
+    const ActorView& actor = actors[a];
+    if (std::find(passing_.begin(), passing_.end(), actor.id) == passing_.end()) continue;
+    cluster.push_back(a);
+    const size_t first = start > 30 ? start - 30 : 0;
+    const RouteProjection p = Project(route, first, last, actor.pose.position);
+    if (!p.found) continue;
+    s_rear = std::min(s_rear, arc_[p.index] + p.local.x - actor.length / 2.0);
+    // Back in only with the ego's rear a car length ahead of the cyclist's front.
+    s_needed = std::max(
+        s_needed, arc_[p.index] + p.local.x + actor.length / 2.0 + observation.ego.length * 1.5);
+  }
+  if (s_needed < -1e8) return;
+  // Not yet alongside and the pass no longer clear (oncoming traffic came into view): back in.
+  if (s_ego + observation.ego.length / 2.0 < s_rear - kAbortRoom &&
+      !BypassIsClear(observation, bypass_, cluster)) {
+    bypass_ = LateralProfile{};
+    passing_.clear();
+    return;
+  }
+  const size_t needed = IndexAt(arc_, s_needed);
+  if (needed > bypass_.full_end) {
+    const double ramp = arc_[bypass_.ramp_out_end] - arc_[bypass_.full_end];
+    bypass_.full_end = needed;
+    bypass_.ramp_out_end = IndexAt(arc_, arc_[needed] + ramp);
+  }
 }
 
 }  // namespace loopbench::agents

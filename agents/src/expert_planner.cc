@@ -23,6 +23,7 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   tracks_.clear();
   stops_done_.clear();
   yielding_.clear();
+  passing_.clear();
   standing_since_ = -1.0;
 }
 
@@ -38,15 +39,15 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
           arc_[i - 1] + Distance(route.points[i - 1].pose.position, route.points[i].pose.position);
     }
   }
+  KeepBypassPastMovers(observation);
   if (bypass_.offset != 0.0 && follower_.index() >= bypass_.ramp_out_end)
     bypass_ = LateralProfile{};
   waiting_for_gap_ = false;
   if (ego.forward_speed() >= 1.0) held_since_ = observation.time;
   // Only once held up: where the route itself leads past an obstacle, no swerve is needed.
   if (params_.bypass_obstacles && params_.react_to_actors && bypass_.offset == 0.0 &&
-      observation.time - held_since_ >= params_.bypass_hold_time && observation.actors != nullptr &&
-      !route.points.empty()) {
-    PlanBypass(observation);
+      observation.actors != nullptr && !route.points.empty()) {
+    PlanBypass(observation, observation.time - held_since_ >= params_.bypass_hold_time);
   }
   const double speed = ego.forward_speed();
   double desired_speed = follower_.CurveSpeed(route);

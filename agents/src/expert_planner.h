@@ -66,10 +66,12 @@ class ExpertPlanner final : public Planner {
     double time{0.0};          ///< s when seen.
   };
   Leader FindLeader(const Observation& observation) const;
-  /// Plans a sideways pass around stopped scenario obstacles blocking the route ahead: sets
-  /// bypass_ when the gap to other traffic (oncoming included) allows it, else
-  /// waiting_for_gap_.
-  void PlanBypass(const Observation& observation);
+  /// Plans a sideways pass around stopped scenario obstacles blocking the route ahead (once
+  /// `held` up by them) and slow cyclists in the lane: sets bypass_ when the gap to other
+  /// traffic (oncoming included) allows it, else waiting_for_gap_.
+  void PlanBypass(const Observation& observation, bool held);
+  /// Keeps an active pass shifted until the moving cyclists it passes are well behind.
+  void KeepBypassPastMovers(const Observation& observation);
   /// Whether traffic other than the obstacles leaves room for the pass in `profile`.
   bool BypassIsClear(const Observation& observation, const LateralProfile& profile,
                      const std::vector<size_t>& cluster) const;
@@ -95,6 +97,7 @@ class ExpertPlanner final : public Planner {
   size_t wait_index_{0};         ///< Route index where the full sideways shift must begin.
   double held_since_{0.0};       ///< s: last time the ego moved at 1 m/s or more.
   std::map<ActorId, Track> tracks_;
+  std::vector<ActorId> passing_;         ///< Moving actors the active pass goes around.
   std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.
   std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
   double standing_since_{-1.0};          ///< s since the ego stands still; < 0 when moving.
