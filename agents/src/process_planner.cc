@@ -21,6 +21,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -286,13 +287,16 @@ class Child {
   std::string status_text_;
 };
 
-/// Shared memory for camera images: a memfd the child inherits as fd 4.
+/// Shared memory for camera images: a memfd the child inherits as fd 4. Growing it maps it
+/// anew but keeps the old mapping until destruction, so spans lent into it stay valid.
 class ImageMemory {
  public:
   ImageMemory() : fd_(Raise(memfd_create("loopbench-images", MFD_CLOEXEC))) {
     if (fd_.get() < 0) throw std::runtime_error(Errno("memfd_create"));
   }
-  ~ImageMemory() { Unmap(); }
+  ~ImageMemory() {
+    for (const auto& [data, size] : mappings_) munmap(data, size);
+  }
   ImageMemory(const ImageMemory&) = delete;
   ImageMemory& operator=(const ImageMemory&) = delete;
 
@@ -303,7 +307,6 @@ class ImageMemory {
 
   void Reserve(size_t bytes) {
     if (bytes <= size_) return;
-    Unmap();
     if (ftruncate(fd_.get(), static_cast<off_t>(bytes)) != 0) {
       throw std::runtime_error(Errno("ftruncate of the image shared memory"));
     }
@@ -311,17 +314,14 @@ class ImageMemory {
     if (p == MAP_FAILED) throw std::runtime_error(Errno("mmap of the image shared memory"));
     data_ = static_cast<std::uint8_t*>(p);
     size_ = bytes;
+    mappings_.emplace_back(p, bytes);
   }
 
  private:
-  void Unmap() {
-    if (data_ != nullptr) munmap(data_, size_);
-    data_ = nullptr;
-    size_ = 0;
-  }
   Fd fd_;
   std::uint8_t* data_{nullptr};
   size_t size_{0};
+  std::vector<std::pair<void*, size_t>> mappings_;  ///< The current one last.
 };
 
 /// Bytes of camera pixels in the shared memory: each image starts 64-byte aligned.
@@ -506,6 +506,7 @@ class ProcessPlanner final : public Planner {
   /// the spans ImageBuffers lends) stays put. A rig the harness will refuse gets no slots.
   void LayOutImages() {
     buffers_.clear();
+    slot_offsets_.clear();
     if (sensors_.cameras.empty()) return;
     try {
       ValidateSensorRequest(sensors_);
@@ -520,6 +521,7 @@ class ProcessPlanner final : public Planner {
     size_t offset = 0;
     for (const CameraSpec& camera : sensors_.cameras) {
       buffers_.emplace_back(images_.bytes() + offset, PixelBytes(camera.width, camera.height));
+      slot_offsets_.push_back(offset);
       offset += Aligned(PixelBytes(camera.width, camera.height));
     }
   }
@@ -651,7 +653,7 @@ class ProcessPlanner final : public Planner {
         const CameraImage* image = observation.cameras[i];
         const size_t bytes = PixelBytes(image->width, image->height);
         if (image->bgra.empty()) {
-          LOOPBENCH_DEMAND(i < buffers_.size() && buffers_[i].data() == images_.bytes() + offset &&
+          LOOPBENCH_DEMAND(i < buffers_.size() && slot_offsets_[i] == offset &&
                            buffers_[i].size() == bytes);
         } else {
           LOOPBENCH_DEMAND(image->bgra.size() == bytes);
@@ -710,6 +712,7 @@ class ProcessPlanner final : public Planner {
   bool privileged_{false};
   SensorRequest sensors_;
   std::vector<std::span<std::byte>> buffers_;  ///< One slot per requested camera.
+  std::vector<size_t> slot_offsets_;           ///< Where each slot starts.
   std::string last_debug_;
   PidController controller_;
   const std::vector<RoutePoint>* sent_plan_{nullptr};
