@@ -363,6 +363,55 @@ TEST(Camera, NightIsDarkerThanNoon) {
   EXPECT_LT(night_luminance, 0.4 * noon_luminance);
 }
 
+// The same stretch of road at night, 8 m ahead of the ego (CAM_FRONT) and 8 m behind it
+// (CAM_BACK, the ego moved on 16 m): street lamps are the same, only the ego's headlights differ.
+TEST(Camera, AtNightTheEgosHeadlightsLightTheRoadAhead) {
+  const Point3 road{205.25, 108.0, 0.0};
+  std::vector<CameraSpec> rig;
+  for (const CameraSpec& camera : SmallRig()) {
+    if (camera.id == "CAM_FRONT" || camera.id == "CAM_BACK") rig.push_back(camera);
+  }
+  ASSERT_EQ(rig.size(), 2u);
+  auto luminance_at = [&](double ego_y, const std::string& id) {
+    SceneSnapshot snapshot = EgoNorthbound(ego_y);
+    snapshot.weather = *Bench2DriveWeather(19);
+    for (const CameraImage& image : Renderer().Render(snapshot, rig)) {
+      if (image.id != id) continue;
+      const auto pixel = Project(image, ToEgo(snapshot.ego, road));
+      EXPECT_TRUE(pixel && Inside(image, *pixel)) << id;
+      if (!pixel || !Inside(image, *pixel)) return 0.0;
+      double sum = 0.0;
+      int n = 0;
+      for (int dr = -2; dr <= 2; ++dr) {
+        for (int dc = -2; dc <= 2; ++dc) {
+          const int column = std::clamp(static_cast<int>(pixel->column) + dc, 0, image.width - 1);
+          const int row = std::clamp(static_cast<int>(pixel->row) + dr, 0, image.height - 1);
+          const std::size_t i = 4 * Index(image, column, row);
+          sum += 0.114 * image.bgra[i] + 0.587 * image.bgra[i + 1] + 0.299 * image.bgra[i + 2];
+          ++n;
+        }
+      }
+      return sum / n;
+    }
+    return 0.0;
+  };
+  const double lit = luminance_at(100.0, "CAM_FRONT");
+  const double unlit = luminance_at(116.0, "CAM_BACK");
+  std::printf("road 8 m ahead at night: %.1f, 8 m behind: %.1f (of 255)\n", lit, unlit);
+  EXPECT_GT(lit, unlit + 10.0);
+}
+
+TEST(Camera, StillsAreForRealInfractionsOnly) {
+  for (const char* key :
+       {"collisions_vehicle", "collisions_pedestrian", "collisions_layout", "red_light",
+        "stop_infraction", "outside_route_lanes", "route_dev", "vehicle_blocked",
+        "yield_emergency_vehicle_infractions", "scenario_timeouts", "route_timeout"}) {
+    EXPECT_TRUE(InfractionWantsStill(key)) << key;
+  }
+  EXPECT_FALSE(InfractionWantsStill("min_speed_infractions"));
+  EXPECT_FALSE(InfractionWantsStill(""));
+}
+
 TEST(Camera, EveryBench2DriveWeatherLooksDifferent) {
   const std::vector<int> ids = Bench2DriveWeatherIds();
   ASSERT_EQ(ids.size(), 23u);
