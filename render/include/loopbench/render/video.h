@@ -62,8 +62,8 @@ void WritePng(const std::filesystem::path& file, const BgrImage& image);
 bool InfractionWantsStill(std::string_view key);
 
 /// Writes an AVI, one frame per Write; every frame must have the size of the first. MPEG-4
-/// Part 2 (XviD) through OpenCV's FFmpeg backend (about 18 kB per 1920x540 mosaic), or
-/// Motion-JPEG with OpenCV's own encoder (about 120 kB) where FFmpeg is missing.
+/// Part 2 (XviD) through OpenCV's FFmpeg backend (about 20 kB per 1320x360 mosaic), or
+/// Motion-JPEG with OpenCV's own encoder (several times that) where FFmpeg is missing.
 class VideoWriter {
  public:
   /// @throws std::runtime_error naming the file when it cannot be opened.
