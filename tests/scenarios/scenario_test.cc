@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -396,29 +397,35 @@ TEST(ScenarioEngine, ParkingExitCarBesideTheEgoStartsFromStandstill) {
   EXPECT_LT(start.ToLocal(later->pose.position).x, (4.89 + later->length) / 2.0);
 }
 
-TEST(ScenarioEngine, FlowCarsNeverSpawnOntoEachOther) {
-  // A prefilled flow (MergerIntoSlowTraffic_2 was refused mid-run for this) and the ego waiting
-  // on a flow's path: the source waits until it is clear.
+TEST(ScenarioEngine, FlowCarsSpawnAtLeastTheMinimumGapFromEachOther) {
+  // Prefilled flows (MergerIntoSlowTraffic_2 was refused mid-run: its source measured the gap from
+  // the car nearest the sink and spawned onto the one nearest the source) and an ego that stops
+  // on a flow's path: every new car keeps source_dist_interval_min from the others.
   for (const char* file : {"bench2drive220/MergerIntoSlowTraffic_2.yaml",
                            "bench2drive220/SignalizedJunctionRightTurn_3.yaml",
                            "bench2drive220/CrossingBicycleFlow_3.yaml"}) {
     ScenarioRun run(kSuites / file);
-    int checked = 0;
+    const double gap_min = run.episode().Parameter("source_dist_interval_min");
+    ASSERT_GT(gap_min, 4.0) << file;
+    std::set<std::string> seen;
+    int spawned = 0;
     for (int i = 0; i < 60 * 20 && !run.episode().ended(); ++i) {
       run.Drive(i < 40 ? 8.0 : 0.0, 0.05);
       const auto& actors = run.episode().actors();
-      for (size_t a = 0; a < actors.size(); ++a) {
-        if (!actors[a].visible || !actors[a].name.starts_with("flow")) continue;
-        ++checked;
-        for (size_t b = a + 1; b < actors.size(); ++b) {
-          if (!actors[b].visible || !actors[b].name.starts_with("flow")) continue;
-          EXPECT_FALSE(Overlap(actors[a].pose, actors[a].length, actors[a].width, actors[b].pose,
-                               actors[b].length, actors[b].width))
-              << file << ": " << actors[a].name << " and " << actors[b].name << " at tick " << i;
+      for (const auto& actor : actors) {
+        if (!actor.visible || !actor.name.starts_with("flow") || seen.contains(actor.name))
+          continue;
+        seen.insert(actor.name);
+        ++spawned;
+        for (const auto& other : actors) {
+          if (&other == &actor || !other.visible || !other.name.starts_with("flow")) continue;
+          EXPECT_GT(Distance(actor.pose.position, other.pose.position), gap_min - 1.0)
+              << file << ": " << actor.name << " appeared next to " << other.name << " at tick "
+              << i;
         }
       }
     }
-    EXPECT_GT(checked, 0) << file;
+    EXPECT_GT(spawned, 3) << file;
   }
 }
 
