@@ -26,6 +26,10 @@ constexpr double kHysteresis = 0.4;          // s added to the margin for an act
 constexpr double kPatience = 10.0;           // s standing before gaps are taken tighter
 constexpr double kMarginDecay = 0.05;        // s of margin dropped per s waited beyond that
 constexpr double kMinMargin = 0.4;           // s: the tightest gap margin ever accepted
+constexpr double kOcclusionRange = 40.0;     // m ahead where occluders and junctions count
+constexpr double kLargeLength = 5.0;         // m: vehicles this long block the view
+constexpr double kOcclusionBraking = 3.5;    // m/s^2 the speed cap plans to stop with
+constexpr double kCreepSpeed = 3.0;          // m/s: the cap never goes below this
 constexpr double kMaxPredictedTurn = std::numbers::pi / 2.0;  // rad over the prediction
 
 }  // namespace
@@ -104,7 +108,8 @@ ExpertPlanner::Leader ExpertPlanner::StopSignLeader(const Observation& observati
       continue;
     }
     // IDM stands min_gap behind its leader: put the virtual one that far past the stop point.
-    const double gap = std::max(to_stop - 0.5, 0.0) + params_.min_gap;
+    // Once at the stop point, stand (rather than creep the last half metre).
+    const double gap = to_stop < 1.5 ? 0.5 * params_.min_gap : to_stop - 0.5 + params_.min_gap;
     if (gap < leader.gap) leader = {gap, 0.0};
   }
   return leader;
@@ -220,6 +225,49 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   }
   yielding_ = std::move(yielding);
   return leader;
+}
+
+double ExpertPlanner::OcclusionSpeedCap(const Observation& observation) const {
+  if (observation.actors == nullptr) return 1e9;
+  const DenseRoute& route = *observation.dense_route;
+  const auto& points = route.points;
+  const EgoState& ego = observation.ego;
+  const size_t start = follower_.index();
+  const double s_ego = EgoArc(observation);
+  // The next junction: where crossing traffic may come from behind an occluder.
+  const size_t end = IndexAt(arc_, s_ego + kOcclusionRange) + 1;
+  double to_junction = -1.0;
+  for (size_t i = start; i < end && i < points.size(); ++i) {
+    if (points[i].in_junction) {
+      to_junction = arc_[i] - s_ego - ego.length / 2.0;
+      break;
+    }
+  }
+  if (points[start].in_junction) to_junction = 0.0;
+  if (to_junction < 0.0) return 1e9;
+  for (size_t i = start; i < end && i < points.size(); ++i) {
+  }
+  bool occluded = false;
+  for (const ActorView& actor : *observation.actors) {
+    const bool large = actor.subtype == ActorSubtype::kTruck ||
+                       actor.subtype == ActorSubtype::kBus || actor.length >= kLargeLength;
+    // Standing (or crawling) large vehicles screen the view; moving ones pass on.
+    if (!large || actor.kind == ActorKind::kPedestrian || Norm(actor.velocity) > 2.0) continue;
+    if (Distance(actor.pose.position, ego.pose.position) > kOcclusionRange) continue;
+    const expert::RouteProjection p = expert::Project(route, start, end, actor.pose.position);
+    if (!p.found) continue;
+    const double lateral = std::abs(p.local.y);
+    const double ahead = arc_[p.index] + p.local.x - s_ego;
+    // Beside the path ahead (not in the ego's lane, where it is a leader, not a screen).
+    if (lateral > 1.8 && lateral < 9.0 && ahead > -ego.length && ahead < to_junction + 25.0) {
+      occluded = true;
+      break;
+    }
+  }
+  if (!occluded) return 1e9;
+  // Slow enough to stop before the junction for whatever comes out from behind the screen.
+  return std::max(kCreepSpeed,
+                  std::sqrt(2.0 * kOcclusionBraking * std::max(to_junction - 1.0, 0.0)));
 }
 
 }  // namespace loopbench::agents

@@ -56,6 +56,9 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     const bool pulling_out = follower_.index() < bypass_.full_start;
     desired_speed = std::min(desired_speed, pulling_out ? 3.0 : params_.bypass_speed);
   }
+  if (params_.slow_when_occluded && params_.react_to_actors) {
+    desired_speed = std::min(desired_speed, OcclusionSpeedCap(observation));
+  }
   UpdateTracks(observation);
   if (speed < 0.1) {
     if (standing_since_ < 0.0) standing_since_ = observation.time;

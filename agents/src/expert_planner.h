@@ -38,7 +38,8 @@ struct ExpertParams {
   double conflict_margin{1.2};      ///< s of time gap wanted before and after an actor.
   double conflict_lookahead{45.0};  ///< m of route ahead where conflicts are looked for.
   bool stop_at_stop_signs{true};
-  double stop_sign_hold{0.3};  ///< s standing still at a stop sign before going on.
+  double stop_sign_hold{0.3};     ///< s standing still at a stop sign before going on.
+  bool slow_when_occluded{true};  ///< Cap the speed where trucks hide a junction ahead.
 };
 
 /// The privileged rule-based planner: follows the route by pure pursuit, keeps an IDM gap to
@@ -85,6 +86,9 @@ class ExpertPlanner final : public Planner {
   /// A virtual leader before the first place where another actor's predicted path meets the
   /// ego's within the time margin, unless the ego can no longer stop before it.
   Leader ConflictLeader(const Observation& observation, double desired_speed);
+  /// Speed cap (m/s) while large vehicles beside the path hide the junction ahead: low enough
+  /// to stop before it for an actor that comes out from behind them. Huge when unobstructed.
+  double OcclusionSpeedCap(const Observation& observation) const;
   /// Arc length (m) of the ego's centre along the route.
   double EgoArc(const Observation& observation) const;
 

@@ -152,6 +152,70 @@ TEST_F(ExpertTest, DoesNotSwerveAroundACarThatHasJustStopped) {
   EXPECT_GT(control.brake, 0.0);
 }
 
+TEST_F(ExpertTest, StopsFullyAtAStopSignThenGoesOn) {
+  std::vector<StopSign> signs{{"j/lane", {40.0, 0.0}, {1.5, 1.75}}};
+  observation_.stop_signs = &signs;
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(20.0, 8.0);
+  EXPECT_GT(expert.Step(observation_).brake, 0.0);  // no leader, yet it slows for the sign
+  // Standing at the sign: held for a moment, then released.
+  observation_.time = 5.0;
+  SetEgo(39.0, 0.0);
+  EXPECT_EQ(expert.Step(observation_).throttle, 0.0);
+  observation_.time = 6.0;
+  const VehicleControl later = expert.Step(observation_);
+  EXPECT_GT(later.throttle, 0.1);
+  EXPECT_EQ(later.brake, 0.0);
+}
+
+TEST_F(ExpertTest, GivesWayToACarAboutToCrossItsPathButNotToOneThatHasCrossed) {
+  ActorView car;
+  car.id = ActorId{7};
+  car.pose = {{45.0, -30.0}, std::numbers::pi / 2.0};  // coming from the right, 3 s away
+  car.velocity = {0.0, 10.0};
+  actors_ = {car};
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(20.0, 8.0);  // reaches x = 45 in about 3 s too
+  const VehicleControl control = expert.Step(observation_);
+  EXPECT_GT(control.brake, 0.1);
+  EXPECT_EQ(control.throttle, 0.0);
+
+  ExpertPlanner other;
+  other.Reset(0);
+  actors_[0].pose = {{45.0, 12.0}, std::numbers::pi / 2.0};  // already across, going away
+  EXPECT_GT(other.Step(observation_).throttle, 0.1);
+}
+
+TEST_F(ExpertTest, DoesNotGiveWayToACrossingCarItWillHavePassedLongBefore) {
+  ActorView car;
+  car.id = ActorId{7};
+  car.pose = {{45.0, -80.0}, std::numbers::pi / 2.0};  // 8 s away from the ego's path
+  car.velocity = {0.0, 10.0};
+  actors_ = {car};
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(20.0, 10.0);
+  EXPECT_EQ(expert.Step(observation_).brake, 0.0);
+}
+
+TEST_F(ExpertTest, PassesASlowCyclistAtTheEdgeOfItsLane) {
+  ActorView bike;
+  bike.id = ActorId{3};
+  bike.subtype = ActorSubtype::kBicycle;
+  bike.pose = {{30.0, -0.9}, 0.0};
+  bike.velocity = {3.0, 0.0};
+  bike.length = 1.8;
+  bike.width = 0.7;
+  actors_ = {bike};
+  ExpertPlanner expert;
+  expert.Reset(0);
+  SetEgo(15.0, 5.0);
+  // Steers left (CARLA sign: negative) to pass instead of following at walking pace.
+  EXPECT_LT(expert.Step(observation_).steer, -0.01);
+}
+
 TEST(PlannerRegistry, KnowsTheBuiltInsAndNamesThemWhenAskedForAnUnknownOne) {
   EXPECT_NE(MakePlanner("expert"), nullptr);
   try {
