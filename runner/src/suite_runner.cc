@@ -113,9 +113,7 @@ class PhaseMarkedPlanner final : public agents::Planner {
     const Mark mark(WorkerPhase::kPlannerSetUp, -1);
     return inner_->sensors();
   }
-  // Planner::ImageBuffers (camera pixels lent by the planner) is being added: this overrides
-  // it once the base declares it, and forwards whatever the inner planner lends.
-  std::vector<std::span<std::byte>> ImageBuffers() { return InnerImageBuffers(*inner_); }
+  std::vector<std::span<std::byte>> ImageBuffers() override { return inner_->ImageBuffers(); }
 
  private:
   struct Mark {
@@ -124,14 +122,6 @@ class PhaseMarkedPlanner final : public agents::Planner {
     Mark(const Mark&) = delete;
     Mark& operator=(const Mark&) = delete;
   };
-  template <typename P>
-  static std::vector<std::span<std::byte>> InnerImageBuffers(P& planner) {
-    if constexpr (requires { planner.ImageBuffers(); }) {
-      return planner.ImageBuffers();
-    } else {
-      return {};
-    }
-  }
   std::unique_ptr<agents::Planner> inner_;
 };
 
