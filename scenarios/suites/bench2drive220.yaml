@@ -2,7 +2,7 @@
 # the built-in towns. Each route is a file under bench2drive220/.
 name: bench2drive220
 seed: 2026
-background_vehicles: 30
+background: bench2drive  # BackgroundActivity density near the ego (sim/README.md)
 routes:
   - scenario: bench2drive220/Accident_1.yaml
   - scenario: bench2drive220/Accident_2.yaml

@@ -2,7 +2,7 @@
 # (drivetransformer_bench2drive_dev10.xml), one route each from bench2drive220.
 name: dev10
 seed: 2026
-background_vehicles: 30
+background: bench2drive  # BackgroundActivity density near the ego (sim/README.md)
 routes:
   - scenario: bench2drive220/ParkingExit_2.yaml
   - scenario: bench2drive220/ParkingCrossingPedestrian_2.yaml
