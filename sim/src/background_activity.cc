@@ -7,6 +7,7 @@
 // "chain metres" of the front bumper.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <utility>
 
@@ -335,6 +336,28 @@ bool SumoTraffic::SpawnClear(const Pose2& spot, bool entry) const {
   return true;
 }
 
+namespace {
+
+/// The edge after `edge` in `route`, or "" at its end.
+std::string NextEdge(const std::vector<std::string>& route, const std::string& edge) {
+  const auto at = std::find(route.begin(), route.end(), edge);
+  if (at == route.end() || std::next(at) == route.end()) return {};
+  return *std::next(at);
+}
+
+/// True when `lane` has a link onto `next_edge` (or there is no next edge): a car given a fixed
+/// departure speed in a lane that must change lanes first is refused by SUMO with an error.
+bool LeadsTo(const std::string& lane, const std::string& next_edge) {
+  if (next_edge.empty()) return true;
+  for (const libsumo::TraCIConnection& link : libsumo::Lane::getLinks(lane)) {
+    const std::string& to = link.approachedLane;  // "<edge>_<index>"
+    if (to.substr(0, to.rfind('_')) == next_edge) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 Pose2 SumoTraffic::LanePose(const std::string& edge, int lane_index, double pos) const {
   const double length = libsumo::Lane::getLength(LaneOf(edge, lane_index));
   const double a = std::clamp(pos - 0.5, 0.0, length);
@@ -358,7 +381,10 @@ ActorId SumoTraffic::SpawnDensityCar(const std::string& edge, int lane_index, do
       // Unless it could not stop before the lane's end at that speed (SUMO refuses then).
       const double v = density_.ego_speed;
       const double room = libsumo::Lane::getLength(LaneOf(edge, lane_index)) - pos;
-      if (room > v * v / (2.0 * kInsertionDeceleration) + kCarLength) speed = std::to_string(v);
+      if (room > v * v / (2.0 * kInsertionDeceleration) + kCarLength &&
+          LeadsTo(LaneOf(edge, lane_index), NextEdge(route, edge))) {
+        speed = std::to_string(v);
+      }
     }
     libsumo::Vehicle::add(sumo_id, route_id, kDefaultType, "now", std::to_string(lane_index),
                           std::to_string(pos), speed);
