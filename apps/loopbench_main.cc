@@ -26,7 +26,15 @@ int Dispatch(const std::vector<std::string>& args) {
     return args.empty() ? kExitBadInput : kExitOk;
   }
   for (const Command& command : Commands()) {
-    if (args[0] == command.name) return command.run(Arguments(args.begin() + 1, args.end()));
+    if (args[0] != command.name) continue;
+    // `loopbench CMD --help` shows that command's usage, whatever else is on the line.
+    for (size_t i = 1; i < args.size(); ++i) {
+      if (args[i] == "--help" || args[i] == "-h") {
+        std::cout << "Usage: loopbench " << command.usage << "\n";
+        return kExitOk;
+      }
+    }
+    return command.run(Arguments(args.begin() + 1, args.end()));
   }
   throw InputError("command line", args[0], "unknown command (see loopbench --help)");
 }

@@ -62,6 +62,16 @@ TEST_F(CliTest, HelpListsTheSubcommands) {
   }
 }
 
+TEST_F(CliTest, EachCommandShowsItsOwnHelpAndRunsNothing) {
+  const auto run = RunLoopbench("run --suite absent.yaml --help");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("--workers"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("error"), std::string::npos) << run.output;
+  const auto table = RunLoopbench("table -h");
+  EXPECT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_NE(table.output.find("--format"), std::string::npos) << table.output;
+}
+
 TEST_F(CliTest, MissingSuiteFileStopsWithItsName) {
   const auto result = RunLoopbench(RunArgs(dir_ / "absent.yaml"));
   EXPECT_EQ(result.exit_code, 2);
