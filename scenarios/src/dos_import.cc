@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // DOS's route and event files (leaderboard 1.0 format) as a suite of DOS_01..DOS_04 scenarios
 // on an imported CARLA Town05 (catalogue 3.2 to 3.6).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <set>
+#include <string>
 
 #include <yaml-cpp/yaml.h>
 
@@ -26,13 +28,16 @@ namespace {
 
 constexpr double kDegrees = std::numbers::pi / 180.0;
 // DOS's route <-> event matching (leaderboard 1.0 route_parser.py).
-constexpr double kTriggerThreshold = 2.0;               // m
-constexpr double kTriggerAngleThreshold = 10.0;         // deg
-constexpr double kDos01WalkerS = 19.25;                 // m from T (catalogue 3.3)
-constexpr double kDos02WalkerS = 42.5;                  // m from T (catalogue 3.4)
-constexpr double kDos03CarGap = 15.0;                   // m behind the truck (3.5)
-constexpr double kDos04FrontTruckS = 12.0 + 3.0 * 7.5;  // m: the 4th truck of the template
-constexpr double kDos04BrakeDistance = 7.0;             // m before the runner's line (3.6)
+constexpr double kTriggerThreshold = 2.0;        // m
+constexpr double kTriggerAngleThreshold = 10.0;  // deg
+constexpr double kDos01WalkerS = 19.25;          // m from T (catalogue 3.3)
+constexpr double kDos02WalkerS = 42.5;           // m from T (catalogue 3.4)
+constexpr double kDos03CarGap = 15.0;            // m behind the truck (3.5)
+constexpr double kDos04FirstTruckS = 12.0;       // m from T (catalogue 3.6)
+constexpr double kDos04TruckSpacing = 7.5;       // m, centre to centre
+constexpr int kDos04MaxTrucks = 4;               // the template's column
+constexpr double kDos04JunctionMargin = 6.0;     // m of lane a truck needs before it
+constexpr double kDos04BrakeDistance = 7.0;      // m before the runner's line (3.6)
 
 /// A pose of the event JSON (CARLA frame, yaw in degrees clockwise) in the net frame.
 struct EventPose {
@@ -171,10 +176,26 @@ std::string Format(double value) {
   return text;
 }
 
+/// Leaves the named actors out of `scenario`, with the behaviours that act on them alone.
+void DropActors(const std::set<std::string>& names, Scenario* scenario) {
+  std::erase_if(scenario->actors,
+                [&](const ActorDecl& actor) { return names.contains(actor.name); });
+  const auto prune = [&](auto& self, Behaviour& node) -> bool {  // true: drop the node
+    if (!node.actors.empty()) {
+      std::erase_if(node.actors, [&](const std::string& actor) { return names.contains(actor); });
+      if (node.actors.empty()) return true;
+    }
+    if (node.children.empty()) return false;
+    std::erase_if(node.children, [&](Behaviour& child) { return self(self, child); });
+    return node.children.empty();
+  };
+  prune(prune, scenario->behaviour);
+}
+
 /// The type's parameters that follow from the event and the map (catalogue 3.3 to 3.6).
 /// Returns why they cannot be computed, empty when they were.
 std::string DosParameters(const Event& event, const routes::RoadNetwork& net, const Route& route,
-                          double trigger_s, ParameterOverrides* overrides) {
+                          double trigger_s, ParameterOverrides* overrides, int* trucks) {
   auto& o = *overrides;
   if (event.type == "DOS_01") {
     // D: ego-lane centre at P to the sidewalk centre right of the truck lane; n: lane hops.
@@ -260,14 +281,30 @@ std::string DosParameters(const Event& event, const routes::RoadNetwork& net, co
     o["runner_y"] = Format(runner.position.y);
     o["conflict_x"] = Format(conflict->x);
     o["conflict_y"] = Format(conflict->y);
+    // DOS adds trucks while 6 m of lane remain before the junction, so a short approach has
+    // a shorter column; here also only as many as can still brake 7 m before the runner's line.
+    double junction_s = conflict_s;
+    for (std::size_t i = 0; i < route.dense.points.size(); ++i) {
+      if (route.s[i] > trigger_s && route.dense.points[i].in_junction) {
+        junction_s = std::min(junction_s, route.s[i]);
+        break;
+      }
+    }
+    const auto front_s = [](int n) { return kDos04FirstTruckS + (n - 1) * kDos04TruckSpacing; };
+    int n = kDos04MaxTrucks;
+    while (n > 1 && (trigger_s + front_s(n) > junction_s - kDos04JunctionMargin ||
+                     conflict_s - kDos04BrakeDistance - (trigger_s + front_s(n)) <= 0.0)) {
+      --n;
+    }
     // The column brakes when its front truck is 7 m from the runner's line.
-    const double drive = conflict_s - kDos04BrakeDistance - (trigger_s + kDos04FrontTruckS);
+    const double drive = conflict_s - kDos04BrakeDistance - (trigger_s + front_s(n));
     if (drive <= 0.0) {
       return "DOS_04: the runner's line is " + Format(conflict_s - trigger_s) +
-             " m after T, too close for the truck column (front truck at " +
-             Format(kDos04FrontTruckS) + " m, brakes 7 m before the line)";
+             " m after T, too close for even one truck (at " + Format(kDos04FirstTruckS) +
+             " m, braking 7 m before the line)";
     }
     o["truck_drive"] = Format(drive);
+    *trucks = n;
   } else {
     return "unknown DOS type '" + event.type + "' (DOS_01 .. DOS_04)";
   }
@@ -354,7 +391,9 @@ Suite LoadDosRoutes(const std::vector<DosFiles>& files, const RouteImportOptions
                                ", event " + std::to_string(event->index) + " of " +
                                pair.events.filename().string() + ". ";
       ParameterOverrides overrides;
-      const std::string problem = DosParameters(*event, *network, *route, trigger_s, &overrides);
+      int trucks = kDos04MaxTrucks;
+      const std::string problem =
+          DosParameters(*event, *network, *route, trigger_s, &overrides, &trucks);
       if (!problem.empty()) {
         episode.refused = problem + " (event " + std::to_string(event->index) + ")";
         // Only names the type and event in the record; a refused route's scenario never runs.
@@ -384,6 +423,14 @@ Suite LoadDosRoutes(const std::vector<DosFiles>& files, const RouteImportOptions
       scenario->trigger =
           internal::AbsolutePlacement(event->trigger.position, {pair.events.string(), 0, 0});
       scenario->description = note + scenario->description;
+      if (event->type == "DOS_04" && trucks < kDos04MaxTrucks) {
+        // truck1 is the column's rear: drop the front ones that do not fit.
+        std::set<std::string> dropped;
+        for (int k = trucks + 1; k <= kDos04MaxTrucks; ++k)
+          dropped.insert("truck" + std::to_string(k));
+        DropActors(dropped, scenario.get());
+        scenario->description += " " + std::to_string(trucks) + " trucks (short approach).";
+      }
       for (const Diagnostic& diagnostic : diagnostics) {
         if (!episode.refused.empty()) episode.refused += "; ";
         episode.refused += diagnostic.ToString();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace loopbench::scenarios {
 
@@ -120,6 +121,52 @@ std::vector<Vec2> FollowLane(const routes::RoadNetwork& network, int lane, doubl
                      UnitVector(PolylineAt(l.shape, ArcLengths(l.shape), s).heading));
   }
   return points;
+}
+
+Pose2 AlongLane(const routes::RoadNetwork& network, int lane, double s, double distance) {
+  if (distance >= 0.0) return Path(FollowLane(network, lane, s, distance)).At(distance);
+  // Backwards: collect the centre lines against the driving direction, predecessors straight
+  // first, then walk that polyline and turn the heading round.
+  std::vector<Vec2> points;
+  double covered = 0.0;
+  const auto append = [&](Vec2 p) {
+    if (!points.empty()) {
+      if (Distance(points.back(), p) < 1e-6) return;
+      covered += Distance(points.back(), p);
+    }
+    points.push_back(p);
+  };
+  int current = lane;
+  double to = s;
+  for (int hops = 0; hops < 64 && current >= 0 && covered < -distance; ++hops) {
+    const routes::Lane& l = network.lanes()[static_cast<size_t>(current)];
+    const std::vector<double> arc = ArcLengths(l.shape);
+    append(PolylineAt(l.shape, arc, std::min(to, arc.back())).position);
+    for (size_t i = l.shape.size(); i-- > 0;) {
+      if (arc[i] < to - 1e-6) append(l.shape[i]);
+    }
+    to = std::numeric_limits<double>::infinity();
+    const routes::Connection* previous = nullptr;
+    for (const routes::Connection& connection : network.connections()) {
+      if (connection.to_lane != current || connection.from_lane < 0) continue;
+      if (!previous || (connection.direction == 's' && previous->direction != 's')) {
+        previous = &connection;
+      }
+    }
+    if (!previous) break;
+    if (previous->via_lane >= 0 && previous->via_lane != current) {
+      const auto& via = network.lanes()[static_cast<size_t>(previous->via_lane)].shape;
+      for (size_t i = via.size(); i-- > 0;) append(via[i]);
+    }
+    current = previous->from_lane;
+  }
+  if (points.size() < 2) {
+    const routes::Lane& l = network.lanes()[static_cast<size_t>(lane)];
+    const Pose2 at = PolylineAt(l.shape, ArcLengths(l.shape), s);
+    return {at.position + at.Forward() * distance, at.heading};
+  }
+  const Pose2 back = Path(std::move(points)).At(-distance);
+  return {back.position, WrapAngle(back.heading + std::numbers::pi)};
 }
 
 RouteGeometry::RouteGeometry(const DenseRoute& route) : route_(route) {

@@ -47,6 +47,11 @@ int AdjacentLane(const routes::RoadNetwork& network, int lane, int step);
 /// Follows `lane` from arc length s, through connections (straight first), for `length` m.
 std::vector<Vec2> FollowLane(const routes::RoadNetwork& network, int lane, double s, double length);
 
+/// The pose `distance` m along the lanes from arc length s of `lane`: ahead through connections
+/// (straight first) when positive, back through the lanes leading into it when negative; heading
+/// of travel. Extrapolated straight where the lanes end.
+Pose2 AlongLane(const routes::RoadNetwork& network, int lane, double s, double distance);
+
 /// The route with arc length, junction spans and a progress tracker.
 class RouteGeometry {
  public:

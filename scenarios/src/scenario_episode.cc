@@ -31,6 +31,8 @@ constexpr double kTriggerDistance = 2.0;
 constexpr double kSinkDistance = 2.0;
 /// m kept free around a flow's source before its next car appears.
 constexpr double kFlowSpawnClearance = 0.5;
+/// m off every lane at which the world refuses a spawn (sim::ActorSpec::max_distance_off_lane).
+constexpr double kMaxSpawnOffLane = 5.0;
 /// A yield failure and a scenario timeout each multiply the score by this (Bench2Drive 2.0).
 constexpr double kScenarioPenalty = 0.7;
 
@@ -342,9 +344,43 @@ struct ScenarioEpisode::Impl {
     }
     resolving.erase(key);
     actor.spawn.pose = ResolveGuarded(key, actor.decl->spawn);
+    SnapOffRoadSpawn(actor.decl->spawn, &actor.spawn.pose);
     actor.state.pose = actor.spawn.pose;
     actor.resolved = true;
     return actor.spawn.pose;
+  }
+
+  /// m from `p` to the edge of the nearest lane of any type (as the world's spawn check).
+  double DistanceOffLanes(Vec2 p) const {
+    double best = kInf;
+    for (const routes::LaneType type :
+         {routes::LaneType::kDriving, routes::LaneType::kSidewalk, routes::LaneType::kBike,
+          routes::LaneType::kParking, routes::LaneType::kShoulder, routes::LaneType::kOther}) {
+      if (const auto nearest = network.NearestLane({p, 0.0}, type)) {
+        const double half = network.lanes()[static_cast<size_t>(nearest->lane)].width / 2.0;
+        best = std::min(best, std::max(0.0, nearest->distance - half));
+      }
+    }
+    return best;
+  }
+
+  /// A spawn measured sideways from a point (a crossing road's approach, as square to the
+  /// route) that lands off every lane, because the crossing road meets the junction at an
+  /// angle, moves onto the nearest driving lane leading towards that point, aimed at it.
+  void SnapOffRoadSpawn(const Placement& placement, Pose2* pose) {
+    if (placement.anchor != Anchor::kPoint && placement.anchor != Anchor::kActor) return;
+    if (!placement.lane.empty() || placement.lateral.empty()) return;
+    if (DistanceOffLanes(pose->position) <= kMaxSpawnOffLane) return;
+    const int actor = placement.anchor == Anchor::kActor ? ActorIndex(placement.ref) : -1;
+    const Vec2 target = (actor >= 0 ? ResolveActor(actor) : ResolvePoint(placement.ref)).position;
+    const double reach = Distance(target, pose->position);
+    for (const auto& candidate : network.LanesWithin(*pose, 0.5 * reach)) {
+      if (network.lanes()[static_cast<size_t>(candidate.lane)].internal) continue;
+      const Vec2 to_target = target - candidate.projection.position;
+      if (Dot(candidate.projection.Forward(), to_target) < 0.5 * Norm(to_target)) continue;
+      *pose = {candidate.projection.position, std::atan2(to_target.y, to_target.x)};
+      return;
+    }
   }
 
   /// The lane a placement names, seen from `base` (a centre-line pose of a driving lane).
@@ -419,8 +455,44 @@ struct ScenarioEpisode::Impl {
         best = candidate.lane;
       }
     }
+    if (best < 0 && type == routes::LaneType::kSidewalk) {
+      // Highways (CARLA Town04/06) have shoulders instead; Bench2Drive places its props from
+      // the road's outer lane, so take the first shoulder outwards, else that lane's outer edge.
+      int outer = own;
+      for (int next = AdjacentLane(network, own, step); next >= 0;
+           next = AdjacentLane(network, next, step)) {
+        const routes::LaneType next_type = network.lanes()[static_cast<size_t>(next)].type;
+        if (next_type == routes::LaneType::kShoulder) return at(next);
+        if (next_type == routes::LaneType::kDriving || next_type == routes::LaneType::kParking) {
+          outer = next;
+        }
+      }
+      LanePoint edge = at(outer);
+      const double half_width = network.lanes()[static_cast<size_t>(outer)].width / 2.0;
+      edge.pose.position = edge.pose.ToWorld({0.0, left ? half_width : -half_width});
+      return edge;
+    }
     if (best < 0) throw ResolveError(mark, "no " + lane + " lane on the " + side + " at " + where);
     return at(best);
+  }
+
+  bool LaneResolves(const Pose2& base, const std::string& lane, bool left, const SourceMark& mark,
+                    const std::string& where) {
+    try {
+      ChooseLane(base, lane, left, mark, where);
+      return true;
+    } catch (const ResolveError&) {
+      return false;
+    }
+  }
+
+  /// `origin` moved s m along its driving lane (straight when it is on none).
+  Pose2 AlongRoad(const Pose2& origin, double s) const {
+    const auto nearest = network.NearestLane(origin, routes::LaneType::kDriving);
+    if (!nearest || nearest->distance > 4.0 || std::fabs(nearest->heading_difference) > 1.0) {
+      return {origin.position + origin.Forward() * s, origin.heading};
+    }
+    return AlongLane(network, nearest->lane, nearest->s, s);
   }
 
   /// Resolves a placement to a pose; `ego_pose` stands for the ego when anchored to it.
@@ -491,6 +563,11 @@ struct ScenarioEpisode::Impl {
         const Pose2 origin = actor >= 0 ? ResolveActor(actor) : ResolvePoint(placement.ref);
         base = {origin.position + origin.Forward() * s, origin.heading};
         where = "'" + placement.ref + "'";
+        if (s != 0.0 && !placement.lane.empty() &&
+            !LaneResolves(base, lane, left, placement.mark, where)) {
+          // Straight ahead left the road (a bend): follow the lanes, as CARLA's waypoint.next.
+          base = AlongRoad(origin, s);
+        }
         break;
       }
       case Anchor::kEgo: {

@@ -61,20 +61,18 @@ TEST(RouteImportLong, EveryBench2DriveRouteOfATownWithAMapStarts) {
   const Count count = StartAll(prepared);
   Print("bench2drive220 on the imported CARLA towns", count);
   EXPECT_EQ(count.routes, 220);
-  // The 55 routes of Town01-07 and Town10HD (../shared/data/README.md) but six whose type
-  // places an actor on a lane the CARLA map lacks there (docs/real_data.md: ConstructionObstacle
-  // and ParkedObstacle want a sidewalk where Town04/06 have shoulders; AccidentTwoWays and
-  // ParkedObstacleTwoWays find no opposite or driving lane). The other 165 are on
-  // Town11/12/13/15, which have no map. Every route that loads starts.
+  // All 55 routes of Town01-07 and Town10HD (../shared/data/README.md) load and start: the
+  // sidewalk-less highways of Town04/06 (ConstructionObstacle, ParkedObstacle) put the side
+  // prop on the shoulder, the TwoWays flows follow the bending road. The other 165 are on
+  // Town11/12/13/15, which have no map.
   std::set<std::string> not_loaded;
   for (const auto& episode : prepared) {
     if (!episode.spec.refused.empty() && !episode.spec.town.empty()) {
-      not_loaded.insert(episode.spec.route_id);
+      not_loaded.insert(episode.spec.route_id + ": " + episode.spec.refused);
     }
   }
-  EXPECT_EQ(not_loaded,
-            (std::set<std::string>{"24367", "24757", "24785", "24795", "25857", "25896"}));
-  EXPECT_EQ(count.loaded, 55 - 6);
+  EXPECT_EQ(not_loaded, std::set<std::string>{});
+  EXPECT_EQ(count.loaded, 55);
   EXPECT_EQ(count.started, count.loaded);
 }
 
@@ -85,9 +83,9 @@ TEST(RouteImportLong, EveryDosCaseStartsOnTown05) {
   const Count count = StartAll(prepared);
   Print("DOS_01..04 on the imported Town05", count);
   EXPECT_EQ(count.routes, 100);
-  // All four files are on Town05, which is imported, and every route matches its event; two
-  // DOS_04 cases are too short for the type's truck column (route_import_test says why).
-  EXPECT_EQ(count.loaded, 100 - 2);
+  // All four files are on Town05, which is imported, and every route matches its event (two
+  // DOS_04 cases with a shorter truck column, route_import_test says why).
+  EXPECT_EQ(count.loaded, 100);
   EXPECT_EQ(count.started, count.loaded);
 }
 
@@ -97,8 +95,11 @@ TEST(RouteImportLong, OneRoutePerSomeTypesIsDrivenToItsEnd) {
   auto prepared = runner::PrepareSuite(LoadSuite(Bench2DriveSuite()));
   const auto dos = runner::PrepareSuite(LoadSuite(DosSuite()));
   prepared.insert(prepared.end(), dos.begin(), dos.end());
-  const std::set<std::string> ids = {"25318",    "24759",    "24211",    "26956",   "28035",
-                                     "DOS_01_0", "DOS_02_1", "DOS_03_5", "DOS_04_7"};
+  // 24785 (ConstructionObstacle on a shoulder) and 26944 (its runner on an angled crossing
+  // road) were refused before; DOS_04_13 has a shorter truck column.
+  const std::set<std::string> ids = {"25318",    "24759",    "24211",    "26956",
+                                     "28035",    "24785",    "26944",    "DOS_01_0",
+                                     "DOS_02_1", "DOS_03_5", "DOS_04_7", "DOS_04_13"};
   int completed = 0;
   for (const auto& episode : prepared) {
     if (!ids.contains(episode.spec.route_id)) continue;

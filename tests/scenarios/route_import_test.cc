@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -108,12 +109,63 @@ TEST(Bench2DriveRoutes, ScenarioParametersAndTriggerPointReachTheEpisode) {
   EXPECT_NEAR(flow.Parameter("start_actor_flow_y"), start.y, 1e-3);
 }
 
+TEST(Bench2DriveRoutes, PlacementsFitTheCarlaHighwaysBendsAndAngledCrossings) {
+  LOOPBENCH_REQUIRE_SHARED(SharedData("bench2drive/bench2drive220.xml"));
+  LOOPBENCH_REQUIRE_SHARED(SharedData("xodr/Town04.xodr"));
+  const auto prepared = runner::PrepareSuite(LoadSuite(Bench2DriveSuite()));
+  const auto episode_of = [&](const std::string& id) -> std::unique_ptr<ScenarioEpisode> {
+    const runner::PreparedEpisode* episode = FindPrepared(prepared, id);
+    if (!episode) return nullptr;
+    EXPECT_TRUE(episode->spec.refused.empty()) << id << ": " << episode->spec.refused;
+    if (!episode->spec.refused.empty()) return nullptr;
+    return std::make_unique<ScenarioEpisode>(episode->spec.scenario, *episode->network,
+                                             episode->header.route, episode->spec.seed);
+  };
+  const auto network_of = [&](const std::string& id) -> const routes::RoadNetwork& {
+    return *FindPrepared(prepared, id)->network;
+  };
+  // Town04/06 highways have shoulders, no sidewalk: the side prop stands right of the road's
+  // driving lanes, beside T, off every driving lane but on the map (the world's 5 m).
+  for (const char* id : {"24367", "24785", "24795", "24757"}) {
+    const auto scenario = episode_of(id);
+    ASSERT_TRUE(scenario) << id;
+    const ScenarioActorState* prop = scenario->FindActor("side_prop");
+    ASSERT_TRUE(prop) << id;
+    const auto& net = network_of(id);
+    const auto driving = net.NearestLane(prop->pose, routes::LaneType::kDriving);
+    ASSERT_TRUE(driving) << id;
+    EXPECT_GE(driving->distance,
+              net.lanes()[static_cast<std::size_t>(driving->lane)].width / 2.0 - 0.01)
+        << id << ": on a driving lane";
+    EXPECT_LT(driving->distance, 8.0) << id;
+    EXPECT_LT(scenario->trigger_pose().ToLocal(prop->pose.position).y, -1.0) << id << ": not right";
+    EXPECT_LT(std::fabs(scenario->trigger_pose().ToLocal(prop->pose.position).x), 2.0) << id;
+  }
+  // 26944 (Town04): the crossing road meets the junction at about 45 degrees, so square to the
+  // route 41 m out is off the map; the police car starts on that road's approach lane instead,
+  // heading for the conflict point it crosses.
+  const auto runner = episode_of("26944");
+  ASSERT_TRUE(runner);
+  const ScenarioActorState* adversary = runner->FindActor("adversary");
+  ASSERT_TRUE(adversary);
+  const auto& net = network_of("26944");
+  const auto lane = net.NearestLane(adversary->pose, routes::LaneType::kDriving);
+  ASSERT_TRUE(lane);
+  EXPECT_LT(lane->distance, net.lanes()[static_cast<std::size_t>(lane->lane)].width / 2.0);
+  const auto conflict = runner->Point("conflict");
+  ASSERT_TRUE(conflict);
+  const Vec2 local = adversary->pose.ToLocal(conflict->position);
+  EXPECT_GT(local.x, 20.0);
+  EXPECT_LT(std::fabs(local.y), 0.5);
+}
+
 TEST(Bench2DriveRoutes, OneRoutePerSomeTypesStartsWithTheExpert) {
   LOOPBENCH_REQUIRE_SHARED(SharedData("bench2drive/bench2drive220.xml"));
   LOOPBENCH_REQUIRE_SHARED(SharedData("xodr/Town05.xodr"));
   const auto prepared = runner::PrepareSuite(LoadSuite(Bench2DriveSuite()));
   // An obstacle, a cut-in, a pedestrian, a junction flow and a parking type, on four towns.
-  for (const char* id : {"25318", "24759", "24211", "26956", "26393"}) {
+  // And the two TwoWays routes whose oncoming flow starts beyond a bend.
+  for (const char* id : {"25318", "24759", "24211", "26956", "26393", "25857", "25896"}) {
     const runner::PreparedEpisode* episode = FindPrepared(prepared, id);
     ASSERT_TRUE(episode) << id;
     EXPECT_EQ(StartEpisode(*episode), "") << id << " (" << episode->spec.scenario->type << ")";
@@ -168,11 +220,21 @@ TEST(DosRoutes, TheHundredCasesLoadOnTown05WithTheCataloguesEvents) {
   // The catalogue's matching is approximate (without the CARLA map); ours is DOS's rule on
   // the imported map and agrees on every case.
   EXPECT_EQ(matching_catalogue, 100);
-  // Two DOS_04 cases have the runner's line 38 and 41 m after T (catalogue 3.7: T at s 0,
-  // runner lon +38 and +41): DOS fills its truck column only up to 6 m before the junction,
-  // the type has a fixed column of four trucks whose front one starts 34.5 m after T, so it
-  // cannot brake 7 m before that line. Every other case gets its parameters.
-  EXPECT_EQ(refused, (std::set<std::string>{"DOS_04_3", "DOS_04_13"}));
+  // Every case gets its parameters, also DOS_04 3 and 13, whose runner's line is only 38 and
+  // 41 m after T (catalogue 3.7: T at s 0, runner lon +38 and +41): as DOS, their truck column
+  // is shorter (fewer than the type's four trucks), so that its front truck still brakes 7 m
+  // before that line.
+  EXPECT_TRUE(refused.empty()) << *refused.begin();
+  for (const EpisodeSpec& episode : suite.episodes) {
+    if (episode.route_id != "DOS_04_3" && episode.route_id != "DOS_04_13") continue;
+    int trucks = 0;
+    for (const ActorDecl& actor : episode.scenario->actors) {
+      if (actor.name.rfind("truck", 0) == 0) ++trucks;
+    }
+    EXPECT_GE(trucks, 1) << episode.route_id;
+    EXPECT_LT(trucks, 4) << episode.route_id;
+    EXPECT_TRUE(episode.scenario->FindActor("runner")) << episode.route_id;
+  }
 }
 
 TEST(RouteFileSuites, ARouteFileRunsAsItIsWithTheTownsFromTheEnvironment) {
