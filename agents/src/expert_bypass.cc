@@ -18,7 +18,91 @@ namespace {
 constexpr double kSlowCyclist = 5.0;        // m/s: slower cyclists in the lane are passed
 constexpr double kCyclistPassRange = 25.0;  // m: from this close
 constexpr double kAbortRoom = 5.0;  // m behind a cyclist within which a pass is no longer given up
+constexpr double kEmergencyRange = 80.0;  // m behind within which an emergency vehicle is let by
+constexpr double kEmergencyClear = 8.0;   // m the emergency vehicle's rear must be ahead of ours
+constexpr double kLaneChangeRamp = 15.0;  // m over which the ego moves over a lane
+constexpr double kLaneChangeGap = 5.0;    // m bumper to bumper kept in the target lane
+constexpr double kLaneChangeTime = 3.0;   // s of closing speed the gap must also cover
 }  // namespace
+
+void ExpertPlanner::YieldToEmergency(const Observation& observation) {
+  const DenseRoute& route = *observation.dense_route;
+  const auto& points = route.points;
+  const EgoState& ego = observation.ego;
+  const size_t start = follower_.index();
+  const double s_ego = arc_[start];
+  const size_t first = start > 200 ? start - 200 : 0;
+  const size_t last = IndexAt(arc_, s_ego + 40.0) + 1;
+  const auto& actors = *observation.actors;
+  // The emergency vehicle to let by: lights on, in the ego's lane, behind or beside it.
+  size_t ev = actors.size();
+  double s_ev = 0.0;
+  for (size_t a = 0; a < actors.size(); ++a) {
+    const ActorView& actor = actors[a];
+    if (actor.subtype != ActorSubtype::kEmergency || !actor.lights_on) continue;
+    if (Distance(actor.pose.position, ego.pose.position) > kEmergencyRange) continue;
+    const RouteProjection p = Project(route, first, last, actor.pose.position);
+    if (!p.found) continue;
+    const double s = arc_[p.index] + p.local.x;
+    const bool tracked = actor.id == emergency_;
+    if (!tracked && (std::abs(p.local.y) > 2.0 || s > s_ego + 2.0 ||
+                     Dot(actor.velocity, points[p.index].pose.Forward()) < 0.5)) {
+      continue;
+    }
+    ev = a;
+    s_ev = s;
+    break;
+  }
+  if (ev == actors.size()) {
+    emergency_ = ActorId{};
+    return;
+  }
+  const ActorView& vehicle = actors[ev];
+  const bool gone_by = s_ev - vehicle.length / 2.0 > s_ego + ego.length / 2.0 + kEmergencyClear;
+  if (!emergency_.is_null() && bypass_.offset != 0.0) {
+    // Stay over until it has gone by, then move back as planned.
+    if (gone_by) return;
+    const size_t needed = IndexAt(arc_, s_ego + kLaneChangeRamp);
+    if (needed > bypass_.full_end) {
+      bypass_.full_end = needed;
+      bypass_.ramp_out_end = IndexAt(arc_, arc_[needed] + kLaneChangeRamp);
+    }
+    return;
+  }
+  if (bypass_.offset != 0.0 || gone_by) return;
+
+  LateralProfile profile;
+  profile.offset = params_.lane_width;
+  profile.ramp_in_start = start;
+  profile.full_start = IndexAt(arc_, s_ego + kLaneChangeRamp);
+  profile.full_end = IndexAt(arc_, s_ego + kLaneChangeRamp + 10.0);
+  profile.ramp_out_end = IndexAt(arc_, arc_[profile.full_end] + kLaneChangeRamp);
+  for (size_t i = start; i <= profile.full_end && i < points.size(); ++i) {
+    if (points[i].in_junction) return;
+  }
+  // Gap check in the target lane: nothing beside, nothing closing in too fast from either end.
+  const double v0 = std::max(ego.forward_speed(), 0.0);
+  const size_t check_last = IndexAt(arc_, s_ego + 80.0) + 1;
+  const size_t check_first = start > 100 ? start - 100 : 0;
+  for (size_t a = 0; a < actors.size(); ++a) {
+    if (a == ev || actors[a].kind == ActorKind::kPedestrian) continue;
+    const ActorView& actor = actors[a];
+    const RouteProjection p = Project(route, check_first, check_last, actor.pose.position);
+    if (!p.found || std::abs(p.local.y - profile.offset) > 2.5) continue;
+    const double along = Dot(actor.velocity, points[p.index].pose.Forward());
+    if (along < -0.5) continue;  // oncoming traffic is not in a same-direction lane
+    const double s = arc_[p.index] + p.local.x;
+    const double reach = (actor.length + ego.length) / 2.0 + kLaneChangeGap;
+    if (s >= s_ego) {
+      if (s - s_ego < reach + std::max(0.0, v0 - along) * kLaneChangeTime) return;
+    } else if (s_ego - s < reach + std::max(0.0, along - v0) * kLaneChangeTime) {
+      return;
+    }
+  }
+  bypass_ = profile;
+  passing_.clear();
+  emergency_ = vehicle.id;
+}
 
 void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
   const DenseRoute& route = *observation.dense_route;

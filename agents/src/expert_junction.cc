@@ -30,6 +30,9 @@ constexpr double kOcclusionRange = 40.0;     // m ahead where occluders and junc
 constexpr double kLargeLength = 5.0;         // m: vehicles this long block the view
 constexpr double kOcclusionBraking = 3.5;    // m/s^2 the speed cap plans to stop with
 constexpr double kCreepSpeed = 3.0;          // m/s: the cap never goes below this
+constexpr double kOffLane = 1.5;             // m from the route lane: the ego is pulling out
+constexpr double kMergeLookBehind = 40.0;    // m behind the ego where closing cars count
+constexpr double kMergeTime = 4.0;           // s a closing car must be away to pull out before it
 constexpr double kMaxPredictedTurn = std::numbers::pi / 2.0;  // rad over the prediction
 
 }  // namespace
@@ -38,6 +41,32 @@ double ExpertPlanner::EgoArc(const Observation& observation) const {
   const auto& points = observation.dense_route->points;
   const size_t start = follower_.index();
   return arc_[start] - observation.ego.pose.ToLocal(points[start].pose.position).x;
+}
+
+ExpertPlanner::Leader ExpertPlanner::MergeLeader(const Observation& observation) const {
+  const DenseRoute& route = *observation.dense_route;
+  const auto& points = route.points;
+  const EgoState& ego = observation.ego;
+  const size_t start = follower_.index();
+  if (points.empty() || ego.forward_speed() > 2.0) return {};
+  const double ego_lateral = points[start].pose.ToLocal(ego.pose.position).y - bypass_.At(start);
+  if (std::abs(ego_lateral) < kOffLane) return {};
+  const double s_ego = EgoArc(observation);
+  const size_t first = start > 100 ? start - 100 : 0;
+  const size_t last = IndexAt(arc_, s_ego + ego.length + 10.0) + 1;
+  for (const ActorView& actor : *observation.actors) {
+    if (actor.kind == ActorKind::kPedestrian) continue;
+    const expert::RouteProjection p = expert::Project(route, first, last, actor.pose.position);
+    if (!p.found || std::abs(p.local.y - bypass_.At(p.index)) > 2.0) continue;
+    const double s = arc_[p.index] + p.local.x;
+    const double along = Dot(actor.velocity, points[p.index].pose.Forward());
+    const double beside = (actor.length + ego.length) / 2.0 + 2.0;
+    const bool alongside = std::abs(s - s_ego) < beside;
+    const bool closing = s < s_ego && s > s_ego - kMergeLookBehind && along > 0.5 &&
+                         (s_ego - s - beside) / along < kMergeTime;
+    if (alongside || closing) return {0.0, 0.0};
+  }
+  return {};
 }
 
 void ExpertPlanner::UpdateTracks(const Observation& observation) {

@@ -24,6 +24,7 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   stops_done_.clear();
   yielding_.clear();
   passing_.clear();
+  emergency_ = ActorId{};
   standing_since_ = -1.0;
 }
 
@@ -40,8 +41,14 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     }
   }
   KeepBypassPastMovers(observation);
-  if (bypass_.offset != 0.0 && follower_.index() >= bypass_.ramp_out_end)
+  if (params_.yield_to_emergency && params_.react_to_actors && observation.actors != nullptr &&
+      !route.points.empty()) {
+    YieldToEmergency(observation);
+  }
+  if (bypass_.offset != 0.0 && follower_.index() >= bypass_.ramp_out_end) {
     bypass_ = LateralProfile{};
+    emergency_ = ActorId{};
+  }
   waiting_for_gap_ = false;
   if (ego.forward_speed() >= 1.0) held_since_ = observation.time;
   // Only once held up: where the route itself leads past an obstacle, no swerve is needed.
@@ -53,7 +60,7 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   double desired_speed = follower_.CurveSpeed(route);
   if (bypass_.offset != 0.0) {
     // Pulling out from close behind the obstacle: slowly, so the car turns within the ramp.
-    const bool pulling_out = follower_.index() < bypass_.full_start;
+    const bool pulling_out = follower_.index() < bypass_.full_start && emergency_.is_null();
     desired_speed = std::min(desired_speed, pulling_out ? 3.0 : params_.bypass_speed);
   }
   if (params_.slow_when_occluded && params_.react_to_actors) {
@@ -70,6 +77,7 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     if (other.gap < leader.gap) leader = other;
   };
   if (params_.stop_at_stop_signs) nearer(StopSignLeader(observation));
+  if (params_.react_to_actors && observation.actors != nullptr) nearer(MergeLeader(observation));
   if (params_.yield_to_crossing && params_.react_to_actors) {
     nearer(ConflictLeader(observation, desired_speed));
   }

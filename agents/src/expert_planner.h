@@ -40,6 +40,8 @@ struct ExpertParams {
   bool stop_at_stop_signs{true};
   double stop_sign_hold{0.3};     ///< s standing still at a stop sign before going on.
   bool slow_when_occluded{true};  ///< Cap the speed where trucks hide a junction ahead.
+  bool yield_to_emergency{true};  ///< Move over a lane for emergency vehicles from behind.
+  double lane_width{3.5};         ///< m: the sideways move to the next lane.
 };
 
 /// The privileged rule-based planner: follows the route by pure pursuit, keeps an IDM gap to
@@ -77,6 +79,14 @@ class ExpertPlanner final : public Planner {
   bool BypassIsClear(const Observation& observation, const LateralProfile& profile,
                      const std::vector<size_t>& cluster) const;
   double IdmAcceleration(double speed, double desired_speed, const Leader& leader) const;
+  /// Moves over a lane to the left for an emergency vehicle with its lights on that comes up
+  /// behind in the ego's lane (when the target lane has the gap), and keeps the shift until it
+  /// has gone by.
+  void YieldToEmergency(const Observation& observation);
+
+  /// A virtual leader at the ego's bumper while the ego stands beside its route lane (pulling
+  /// out of a parking slot) and a vehicle in that lane is beside it or closing in from behind.
+  Leader MergeLeader(const Observation& observation) const;
 
   // expert_junction.cc
   /// Updates tracks_ from this tick's actors.
@@ -102,6 +112,7 @@ class ExpertPlanner final : public Planner {
   double held_since_{0.0};       ///< s: last time the ego moved at 1 m/s or more.
   std::map<ActorId, Track> tracks_;
   std::vector<ActorId> passing_;         ///< Moving actors the active pass goes around.
+  ActorId emergency_;                    ///< Emergency vehicle the active shift lets by.
   std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.
   std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
   double standing_since_{-1.0};          ///< s since the ego stands still; < 0 when moving.
