@@ -93,8 +93,13 @@ void ExpertPlanner::YieldToEmergency(const Observation& observation) {
     if (along < -0.5) continue;  // oncoming traffic is not in a same-direction lane
     const double s = arc_[p.index] + p.local.x;
     const double reach = (actor.length + ego.length) / 2.0 + kLaneChangeGap;
+    // No gap yet. One ahead: fall back behind it; one behind keeps its speed, so neither does
+    // slowing down help (the next car comes) nor is more than the speed limit allowed.
     if (s >= s_ego) {
-      if (s - s_ego < reach + std::max(0.0, v0 - along) * kLaneChangeTime) return;
+      if (s - s_ego < reach + std::max(0.0, v0 - along) * kLaneChangeTime) {
+        emergency_wait_speed_ = std::min(emergency_wait_speed_, std::max(along - 2.0, 2.0));
+        return;
+      }
     } else if (s_ego - s < reach + std::max(0.0, along - v0) * kLaneChangeTime) {
       return;
     }

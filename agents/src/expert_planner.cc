@@ -41,6 +41,7 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     }
   }
   KeepBypassPastMovers(observation);
+  emergency_wait_speed_ = 1e9;
   if (params_.yield_to_emergency && params_.react_to_actors && observation.actors != nullptr &&
       !route.points.empty()) {
     YieldToEmergency(observation);
@@ -63,6 +64,7 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     const bool pulling_out = follower_.index() < bypass_.full_start && emergency_.is_null();
     desired_speed = std::min(desired_speed, pulling_out ? 3.0 : params_.bypass_speed);
   }
+  desired_speed = std::min(desired_speed, emergency_wait_speed_);
   if (params_.slow_when_occluded && params_.react_to_actors) {
     desired_speed = std::min(desired_speed, OcclusionSpeedCap(observation));
   }

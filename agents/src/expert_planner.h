@@ -113,6 +113,7 @@ class ExpertPlanner final : public Planner {
   std::map<ActorId, Track> tracks_;
   std::vector<ActorId> passing_;         ///< Moving actors the active pass goes around.
   ActorId emergency_;                    ///< Emergency vehicle the active shift lets by.
+  double emergency_wait_speed_{1e9};     ///< m/s cap to fall behind a car in the lane moved to.
   std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.
   std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
   double standing_since_{-1.0};          ///< s since the ego stands still; < 0 when moving.
