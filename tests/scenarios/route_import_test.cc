@@ -7,6 +7,7 @@
 #include "loopbench/scenarios/route_import.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -225,16 +226,20 @@ TEST(DosRoutes, TheHundredCasesLoadOnTown05WithTheCataloguesEvents) {
   // is shorter (fewer than the type's four trucks), so that its front truck still brakes 7 m
   // before that line.
   EXPECT_TRUE(refused.empty()) << *refused.begin();
+  std::map<std::string, int> short_columns;
   for (const EpisodeSpec& episode : suite.episodes) {
-    if (episode.route_id != "DOS_04_3" && episode.route_id != "DOS_04_13") continue;
+    if (episode.scenario->type != "DOS_04") continue;
     int trucks = 0;
     for (const ActorDecl& actor : episode.scenario->actors) {
       if (actor.name.rfind("truck", 0) == 0) ++trucks;
     }
     EXPECT_GE(trucks, 1) << episode.route_id;
-    EXPECT_LT(trucks, 4) << episode.route_id;
     EXPECT_TRUE(episode.scenario->FindActor("runner")) << episode.route_id;
+    if (trucks < 4) short_columns[episode.route_id] = trucks;
   }
+  for (const auto& [id, trucks] : short_columns) std::printf("%s: %d trucks\n", id.c_str(), trucks);
+  EXPECT_TRUE(short_columns.contains("DOS_04_3"));
+  EXPECT_TRUE(short_columns.contains("DOS_04_13"));
 }
 
 TEST(RouteFileSuites, ARouteFileRunsAsItIsWithTheTownsFromTheEnvironment) {
