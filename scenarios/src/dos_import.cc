@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -186,7 +187,11 @@ void DropActors(const std::set<std::string>& names, Scenario* scenario) {
       if (node.actors.empty()) return true;
     }
     if (node.children.empty()) return false;
-    std::erase_if(node.children, [&](Behaviour& child) { return self(self, child); });
+    std::vector<Behaviour> kept;
+    for (Behaviour& child : node.children) {
+      if (!self(self, child)) kept.push_back(std::move(child));
+    }
+    node.children = std::move(kept);
     return node.children.empty();
   };
   prune(prune, scenario->behaviour);
