@@ -13,8 +13,10 @@ namespace loopbench::agents {
 using expert::IndexAt;
 using expert::Project;
 using expert::RouteProjection;
+using expert::TravelTime;
 
 namespace {
+constexpr double kPullOutSpeed = 3.0;       // m/s while shifting out from close behind an obstacle
 constexpr double kSlowCyclist = 5.0;        // m/s: slower cyclists in the lane are passed
 constexpr double kCyclistPassRange = 25.0;  // m: from this close
 constexpr double kAbortRoom = 5.0;  // m behind a cyclist within which a pass is no longer given up
@@ -222,14 +224,15 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
   const size_t start = follower_.index();
   const double s_ego = arc_[start];
   const double s_exit = arc_[profile.full_end];
-  // Time to reach the exit accelerating at 1.5 m/s^2 up to the bypass speed.
+  // Time to reach the exit accelerating at 1.5 m/s^2: at the pull-out speed until the full
+  // shift (Step's cap), then up to the bypass speed.
   const double v0 = std::max(ego.forward_speed(), 0.0);
   const double v_max = std::max(params_.bypass_speed, v0);
-  const double distance = s_exit - s_ego;
-  const double t_accelerate = (v_max - v0) / 1.5;
-  const double d_accelerate = v0 * t_accelerate + 0.75 * t_accelerate * t_accelerate;
-  const double t_exit = distance <= d_accelerate ? (-v0 + std::sqrt(v0 * v0 + 3.0 * distance)) / 1.5
-                                                 : t_accelerate + (distance - d_accelerate) / v_max;
+  const double pull_out = std::max(0.0, std::min(arc_[profile.full_start], s_exit) - s_ego);
+  const double v_pull = std::max(kPullOutSpeed, v0);
+  const double t_pull = TravelTime(pull_out, v0, 1.5, v_pull);
+  const double v_full = std::min(v_pull, std::sqrt(v0 * v0 + 3.0 * pull_out));
+  const double t_exit = t_pull + TravelTime(s_exit - s_ego - pull_out, v_full, 1.5, v_max);
   const size_t first = start > 40 ? start - 40 : 0;
   const size_t last = IndexAt(arc_, s_exit + 150.0) + 1;
   const auto& actors = *observation.actors;

@@ -216,6 +216,59 @@ TEST_F(ExpertTest, PassesASlowCyclistAtTheEdgeOfItsLane) {
   EXPECT_LT(expert.Step(observation_).steer, -0.01);
 }
 
+// An emergency vehicle with its lights on closing in from behind in the ego's lane: the expert
+// moves over to the left lane (steers left), unless a car there leaves no gap, and not for
+// one with its lights off.
+TEST_F(ExpertTest, MovesOverForAnEmergencyVehicleFromBehindWhenTheNextLaneHasAGap) {
+  ActorView ambulance;
+  ambulance.id = ActorId{1};
+  ambulance.subtype = ActorSubtype::kEmergency;
+  ambulance.lights_on = true;
+  ambulance.pose = {{1.0, 0.0}, 0.0};  // 17 m behind
+  ambulance.velocity = {20.0, 0.0};
+  const auto steer_with = [&](const std::vector<ActorView>& actors) {
+    ExpertPlanner expert;
+    expert.Reset(0);
+    SetEgo(18.0, 10.0);
+    actors_ = actors;
+    return expert.Step(observation_).steer;
+  };
+  EXPECT_LT(steer_with({ambulance}), -0.02);  // CARLA sign: negative is left
+  ActorView beside;
+  beside.id = ActorId{2};
+  beside.pose = {{15.0, 3.5}, 0.0};
+  beside.velocity = {10.0, 0.0};
+  EXPECT_NEAR(steer_with({ambulance, beside}), 0.0, 1e-3);
+  ActorView quiet = ambulance;
+  quiet.lights_on = false;
+  EXPECT_NEAR(steer_with({quiet}), 0.0, 1e-3);
+  EXPECT_NEAR(steer_with({}), 0.0, 1e-3);
+}
+
+// Standing in a parking slot beside the route lane: the expert pulls out only when no car in
+// that lane is beside it or about to reach it from behind.
+TEST_F(ExpertTest, PullsOutOfAParkingSlotOnlyWhenTheLaneBesideAndBehindIsClear) {
+  const auto throttle_with = [&](const std::vector<ActorView>& actors) {
+    ExpertPlanner expert;
+    expert.Reset(0);
+    SetEgo(18.0, 0.0, -2.8);
+    actors_ = actors;
+    const VehicleControl control = expert.Step(observation_);
+    return control.brake > 0.5 ? -control.brake : control.throttle;
+  };
+  EXPECT_GT(throttle_with({}), 0.1);
+  ActorView car;
+  car.id = ActorId{1};
+  car.pose = {{18.0, 0.0}, 0.0};  // beside, starting off
+  car.velocity = {1.0, 0.0};
+  EXPECT_LT(throttle_with({car}), -0.5);
+  car.pose = {{1.0, 0.0}, 0.0};  // 17 m behind at 10 m/s: there in about 1 s
+  car.velocity = {10.0, 0.0};
+  EXPECT_LT(throttle_with({car}), -0.5);
+  car.velocity = {0.0, 0.0};  // standing there: no hurry
+  EXPECT_GT(throttle_with({car}), 0.1);
+}
+
 TEST(PlannerRegistry, KnowsTheBuiltInsAndNamesThemWhenAskedForAnUnknownOne) {
   EXPECT_NE(MakePlanner("expert"), nullptr);
   try {
