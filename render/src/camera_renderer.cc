@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -119,6 +120,131 @@ double CentreDistance2(const View& view, const detail::Bounds& b) {
   const double dy = 0.5 * (b.min[1] + b.max[1]) - view.eye.y;
   return dx * dx + dy * dy;
 }
+
+// A coarse, conservative depth map of the buildings one camera sees: each cell holds the
+// farthest depth of a building face that covers the whole cell (or +inf). A box whose every
+// cell it touches lies behind such faces is hidden and need not be drawn. Conservative: cells
+// count only when fully inside a face's projection, faces count at their farthest corner, and
+// boxes at their nearest, so nothing visible is culled.
+class OcclusionMap {
+ public:
+  static constexpr int kColumns = 96;
+  static constexpr int kRows = 54;
+  static constexpr double kOccluderRange = 160.0;  // m; farther buildings hide little.
+
+  void Build(const View& view, const std::vector<detail::Occluder>& occluders) {
+    depth_.fill(std::numeric_limits<float>::infinity());
+    any_ = false;
+    const double range2 = kOccluderRange * kOccluderRange;
+    for (const detail::Occluder& o : occluders) {
+      const double cx =
+          0.25 * (o.corners[0][0] + o.corners[1][0] + o.corners[2][0] + o.corners[3][0]);
+      const double cy =
+          0.25 * (o.corners[0][1] + o.corners[1][1] + o.corners[2][1] + o.corners[3][1]);
+      const double dx = cx - view.eye.x, dy = cy - view.eye.y;
+      if (dx * dx + dy * dy > range2) continue;
+      // Corners run counter-clockwise: an eye inside the footprint sees the walls from within,
+      // which the renderer culls, so they hide nothing.
+      bool inside = true;
+      for (std::size_t k = 0; k < 4 && inside; ++k) {
+        const auto& a = o.corners[k];
+        const auto& b = o.corners[(k + 1) % 4];
+        inside = (view.eye.x - a[0]) * (b[1] - a[1]) - (view.eye.y - a[1]) * (b[0] - a[0]) <= 0.0;
+      }
+      if (inside) continue;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const auto& a = o.corners[k];
+        const auto& b = o.corners[(k + 1) % 4];
+        std::array<Clip, 4> q{Project(view, a[0], a[1], 0.0), Project(view, b[0], b[1], 0.0),
+                              Project(view, b[0], b[1], o.height),
+                              Project(view, a[0], a[1], o.height)};
+        bool in_front = true;
+        float far = 0.0f;
+        for (const Clip& c : q) {
+          in_front = in_front && c.w > kNear;
+          far = std::max(far, static_cast<float>(c.w));
+        }
+        if (!in_front) continue;
+        Triangle(q[0], q[1], q[2], far);
+        Triangle(q[0], q[2], q[3], far);
+      }
+    }
+  }
+
+  // True when every cell the box's projection touches is covered by a nearer face.
+  bool Hidden(const View& view, const detail::Bounds& b) const {
+    if (!any_) return false;
+    double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, near = 1e30;
+    for (int k = 0; k < 8; ++k) {
+      const Clip c =
+          Project(view, (k & 1) != 0 ? b.max[0] : b.min[0], (k & 2) != 0 ? b.max[1] : b.min[1],
+                  (k & 4) != 0 ? b.max[2] : b.min[2]);
+      if (c.w <= kNear) return false;
+      x0 = std::min(x0, c.x);
+      x1 = std::max(x1, c.x);
+      y0 = std::min(y0, c.y);
+      y1 = std::max(y1, c.y);
+      near = std::min(near, c.w);
+    }
+    const int i0 = std::max(0, static_cast<int>(std::floor(ToColumn(x0))));
+    const int i1 = std::min(kColumns - 1, static_cast<int>(std::floor(ToColumn(x1))));
+    const int j0 = std::max(0, static_cast<int>(std::floor(ToRow(y0))));
+    const int j1 = std::min(kRows - 1, static_cast<int>(std::floor(ToRow(y1))));
+    if (i0 > i1 || j0 > j1) return false;  // off screen: the frustum test decides
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        if (!(depth_[static_cast<std::size_t>(j * kColumns + i)] < near)) return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  struct Clip {
+    double x, y, w;  // normalised device x, y; w = depth along the camera axis (m)
+  };
+  static Clip Project(const View& view, double x, double y, double z) {
+    const Mat4& m = view.view_projection;
+    const double cx = m[0] * x + m[1] * y + m[2] * z + m[3];
+    const double cy = m[4] * x + m[5] * y + m[6] * z + m[7];
+    const double cw = m[12] * x + m[13] * y + m[14] * z + m[15];
+    if (cw <= kNear) return {0.0, 0.0, cw};
+    return {cx / cw, cy / cw, cw};
+  }
+  static double ToColumn(double x) { return 0.5 * (x + 1.0) * kColumns; }
+  static double ToRow(double y) { return 0.5 * (y + 1.0) * kRows; }
+
+  // Marks the cells lying wholly inside the triangle (in grid units) with `far` if nearer.
+  void Triangle(const Clip& a0, const Clip& b0, const Clip& c0, float far) {
+    const double ax = ToColumn(a0.x), ay = ToRow(a0.y);
+    const double bx = ToColumn(b0.x), by = ToRow(b0.y);
+    const double cx = ToColumn(c0.x), cy = ToRow(c0.y);
+    const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    if (std::abs(area) < 1e-9) return;
+    const double s = area > 0.0 ? 1.0 : -1.0;
+    auto inside = [&](double px, double py) {
+      return s * ((bx - ax) * (py - ay) - (by - ay) * (px - ax)) >= 0.0 &&
+             s * ((cx - bx) * (py - by) - (cy - by) * (px - bx)) >= 0.0 &&
+             s * ((ax - cx) * (py - cy) - (ay - cy) * (px - cx)) >= 0.0;
+    };
+    const int i0 = std::max(0, static_cast<int>(std::floor(std::min({ax, bx, cx}))));
+    const int i1 = std::min(kColumns - 1, static_cast<int>(std::ceil(std::max({ax, bx, cx}))));
+    const int j0 = std::max(0, static_cast<int>(std::floor(std::min({ay, by, cy}))));
+    const int j1 = std::min(kRows - 1, static_cast<int>(std::ceil(std::max({ay, by, cy}))));
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        if (inside(i, j) && inside(i + 1, j) && inside(i, j + 1) && inside(i + 1, j + 1)) {
+          float& cell = depth_[static_cast<std::size_t>(j * kColumns + i)];
+          cell = std::min(cell, far);
+          any_ = true;
+        }
+      }
+    }
+  }
+
+  std::array<float, kColumns * kRows> depth_{};
+  bool any_{false};
+};
 
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
@@ -237,6 +363,7 @@ struct CameraRenderer::Impl {
   detail::DynamicScene dynamic;
   std::vector<detail::Vertex> sky;
   std::vector<float> depth_scratch;
+  OcclusionMap occlusion;
   std::vector<std::pair<double, const detail::DrawRange*>> visible;
   /// Set only during RenderInto: where camera c's colour goes instead of CameraImage::bgra.
   std::span<const std::span<std::byte>> colour_targets;
@@ -309,10 +436,11 @@ struct CameraRenderer::Impl {
   // hidden fragments before shading.
   // Visible ranges, nearest first, drawn with one call.
   void DrawRanges(const View& view, const std::vector<detail::DrawRange>& ranges,
-                  double max_distance) {
+                  double max_distance, const OcclusionMap* hidden = nullptr) {
     visible.clear();
     for (const detail::DrawRange& range : ranges) {
-      if (Visible(view, range.bounds, max_distance)) {
+      if (Visible(view, range.bounds, max_distance) &&
+          (hidden == nullptr || !hidden->Hidden(view, range.bounds))) {
         visible.emplace_back(CentreDistance2(view, range.bounds), &range);
       }
     }
@@ -333,18 +461,21 @@ struct CameraRenderer::Impl {
   // hidden fragments before shading.
   void DrawScene(const View& view, std::size_t sky_first, bool with_sky, bool lights) {
     glEnable(GL_CULL_FACE);  // every scene triangle is wound to face out (OrientTriangles)
+    // Tiles and objects that the buildings nearer to the camera hide are not drawn at all:
+    // llvmpipe pays for every triangle and for depth-rejected fragments too.
+    occlusion.Build(view, scene.occluders);
     glBindVertexArray(dynamic_vao);
-    DrawRanges(view, dynamic.objects, options.max_view_distance);
+    DrawRanges(view, dynamic.objects, options.max_view_distance, &occlusion);
     glBindVertexArray(static_vao);
-    DrawRanges(view, scene.detail_tiles, options.detail_distance);
-    DrawRanges(view, scene.tiles, options.max_view_distance);
+    DrawRanges(view, scene.detail_tiles, options.detail_distance, &occlusion);
+    DrawRanges(view, scene.tiles, options.max_view_distance, &occlusion);
     if (lights) {
       // Pools of light, added onto what is drawn: no depth, no semantic id (alpha) written.
       glEnable(GL_BLEND);
       glBlendFunc(GL_ONE, GL_ONE);
       glDepthMask(GL_FALSE);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-      DrawRanges(view, scene.light_tiles, options.detail_distance);
+      DrawRanges(view, scene.light_tiles, options.detail_distance, &occlusion);
       glBindVertexArray(dynamic_vao);
       DrawRanges(view, dynamic.lights, options.detail_distance);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -434,6 +434,15 @@ class StaticBuilder {
                                           {140, 150, 155}});
         mesh.SetMaterial(facade, SemanticClass::kBuilding);
         mesh.Box(footprint.pose, frontage, depth, 0.0, height);
+        Occluder occluder;
+        occluder.height = static_cast<float>(height);
+        const double hx = 0.5 * frontage, hy = 0.5 * depth;
+        const Vec2 local[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+        for (std::size_t k = 0; k < 4; ++k) {
+          const Vec2 w = footprint.pose.ToWorld(local[k]);
+          occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
+        }
+        occluders_.push_back(occluder);
         mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding);
         mesh.Box(footprint.pose, frontage - 0.6, depth - 0.6, height, height + 0.4);
         Windows(footprint, floors);
@@ -567,6 +576,7 @@ class StaticBuilder {
       }
     }
     StaticScene scene;
+    scene.occluders = occluders_;
     long current_x = 0, current_y = 0;
     bool open = false;
     for (const auto& [key, vertices] : buckets) {
@@ -603,6 +613,7 @@ class StaticBuilder {
   RandomStream random_;
   MeshBuilder layers_[kLayerCount];
   std::vector<Footprint> buildings_;
+  std::vector<Occluder> occluders_;
 };
 
 // ---- Per-frame objects ----

@@ -94,8 +94,16 @@ struct DrawRange {
 /// normal points to, so that back faces can be culled (GL_CULL_FACE).
 void OrientTriangles(std::vector<Vertex>& vertices, std::size_t first, std::size_t end);
 
+/// A building's main box, as an occluder: footprint corners counter-clockwise (seen from
+/// above), from z = 0 to `height`.
+struct Occluder {
+  std::array<std::array<float, 2>, 4> corners{};
+  float height{0.0f};
+};
+
 /// The town, built once: vertices grouped into square tiles, each one draw range.
 struct StaticScene {
+  std::vector<Occluder> occluders;  ///< Building boxes, for per-camera occlusion culling.
   std::vector<Vertex> vertices;
   std::vector<DrawRange> tiles;
   std::vector<DrawRange> detail_tiles;  ///< Windows and lamps: drawn only near the camera.
