@@ -161,6 +161,8 @@ Suite LoadBench2DriveRoutes(const std::filesystem::path& route_file,
     episode.town_name = spec.town;
     episode.source = route_file.string() + ":" + std::to_string(listed.line);
     episode.background_vehicles = options.background_vehicles;
+    episode.background_mode = options.background_mode;
+    episode.background_pedestrians = options.background_pedestrians;
     episode.seed = MixSeed(options.seed, episode.route_id);
     episode.weather = MatchWeather(listed.weather);
 
@@ -315,6 +317,8 @@ Suite LoadImportedRouteSuite(const std::filesystem::path& file, const YAML::Node
   options.towns.dir = relative(root["carla_towns"], "carla_towns");
   if (root["carla_xodr"]) options.towns.xodr_dir = relative(root["carla_xodr"], "carla_xodr");
 
+  // Bench2Drive's routes get its BackgroundActivity, as bench2drive220; DOS's as dos100.
+  if (root["bench2drive_routes"]) options.background_mode = "bench2drive";
   if (root["background"]) {
     options.background_mode = Text(file, root["background"], "background");
     if (options.background_mode != "random" && options.background_mode != "bench2drive") {
@@ -376,7 +380,7 @@ Suite LoadRouteFileSuite(const std::filesystem::path& route_file) {
     suite.file = route_file;
     return suite;
   }
-  options.background_vehicles = 30;  // as bench2drive220
+  options.background_mode = "bench2drive";  // as bench2drive220
   return LoadBench2DriveRoutes(route_file, options);
 }
 
