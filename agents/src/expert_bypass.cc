@@ -260,7 +260,10 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
       if (s_actor > s_ego - 5.0 && s_actor < s_exit + 10.0) return false;
     } else {
       if (s_actor < s_ego + 5.0 && s_actor > s_ego - 40.0 && along > v0 + 1.0) return false;
-      if (s_actor >= s_ego && s_actor < s_exit + 10.0 && along < v_max) return false;
+      // Slower and ahead: only if the ego would catch it up before it is back in its lane.
+      if (s_actor >= s_ego && s_actor + along * t_exit < s_exit + 10.0 && along < v_max) {
+        return false;
+      }
     }
   }
   return true;

@@ -269,6 +269,32 @@ TEST_F(ExpertTest, PullsOutOfAParkingSlotOnlyWhenTheLaneBesideAndBehindIsClear) 
   EXPECT_GT(throttle_with({car}), 0.1);
 }
 
+// A slow car ahead in the lane used for the pass does not stop it when the ego is back in its
+// lane before catching it up; one it would catch up does.
+TEST_F(ExpertTest, PassesACyclistAheadOfASlowCarInTheNextLaneOnlyIfItCanBeBackFirst) {
+  ActorView bike;
+  bike.id = ActorId{3};
+  bike.subtype = ActorSubtype::kBicycle;
+  bike.pose = {{30.0, -0.9}, 0.0};
+  bike.velocity = {3.0, 0.0};
+  bike.length = 1.8;
+  bike.width = 0.7;
+  ActorView car;
+  car.id = ActorId{4};
+  car.pose = {{60.0, 3.5}, 0.0};
+  car.velocity = {3.0, 0.0};
+  const auto steer_with = [&](double car_x) {
+    car.pose.position.x = car_x;
+    actors_ = {bike, car};
+    ExpertPlanner expert;
+    expert.Reset(0);
+    SetEgo(15.0, 5.0);
+    return expert.Step(observation_).steer;
+  };
+  EXPECT_LT(steer_with(60.0), -0.01);
+  EXPECT_NEAR(steer_with(40.0), 0.0, 1e-3);
+}
+
 TEST(PlannerRegistry, KnowsTheBuiltInsAndNamesThemWhenAskedForAnUnknownOne) {
   EXPECT_NE(MakePlanner("expert"), nullptr);
   try {
