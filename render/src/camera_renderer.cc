@@ -364,6 +364,7 @@ struct CameraRenderer::Impl {
   std::vector<detail::Vertex> sky;
   std::vector<float> depth_scratch;
   OcclusionMap occlusion;
+  std::size_t drawn_vertices{0};  ///< by the last Render
   std::vector<std::pair<double, const detail::DrawRange*>> visible;
   /// Set only during RenderInto: where camera c's colour goes instead of CameraImage::bgra.
   std::span<const std::span<std::byte>> colour_targets;
@@ -452,6 +453,7 @@ struct CameraRenderer::Impl {
     for (const auto& [distance, range] : visible) {
       firsts.push_back(static_cast<GLint>(range->first));
       counts.push_back(static_cast<GLsizei>(range->count));
+      drawn_vertices += range->count;
     }
     glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(),
                       static_cast<GLsizei>(firsts.size()));
@@ -463,19 +465,23 @@ struct CameraRenderer::Impl {
     glEnable(GL_CULL_FACE);  // every scene triangle is wound to face out (OrientTriangles)
     // Tiles and objects that the buildings nearer to the camera hide are not drawn at all:
     // llvmpipe pays for every triangle and for depth-rejected fragments too.
-    occlusion.Build(view, scene.occluders);
+    const OcclusionMap* hidden = nullptr;
+    if (options.occlusion_culling) {
+      occlusion.Build(view, scene.occluders);
+      hidden = &occlusion;
+    }
     glBindVertexArray(dynamic_vao);
-    DrawRanges(view, dynamic.objects, options.max_view_distance, &occlusion);
+    DrawRanges(view, dynamic.objects, options.max_view_distance, hidden);
     glBindVertexArray(static_vao);
-    DrawRanges(view, scene.detail_tiles, options.detail_distance, &occlusion);
-    DrawRanges(view, scene.tiles, options.max_view_distance, &occlusion);
+    DrawRanges(view, scene.detail_tiles, options.detail_distance, hidden);
+    DrawRanges(view, scene.tiles, options.max_view_distance, hidden);
     if (lights) {
       // Pools of light, added onto what is drawn: no depth, no semantic id (alpha) written.
       glEnable(GL_BLEND);
       glBlendFunc(GL_ONE, GL_ONE);
       glDepthMask(GL_FALSE);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-      DrawRanges(view, scene.light_tiles, options.detail_distance, &occlusion);
+      DrawRanges(view, scene.light_tiles, options.detail_distance, hidden);
       glBindVertexArray(dynamic_vao);
       DrawRanges(view, dynamic.lights, options.detail_distance);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -486,6 +492,7 @@ struct CameraRenderer::Impl {
     if (with_sky) {
       glBindVertexArray(dynamic_vao);
       glDrawArrays(GL_TRIANGLES, static_cast<GLint>(sky_first), static_cast<GLsizei>(sky.size()));
+      drawn_vertices += sky.size() + dynamic.rain.count;
       if (dynamic.rain.count > 0) {
         // Rain writes neither depth nor the semantic id in alpha.
         glDepthMask(GL_FALSE);
@@ -627,6 +634,7 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
   Impl& m = *impl_;
   m.MakeCurrent();
 
+  m.drawn_vertices = 0;
   // Per-frame geometry: objects, then the sky around the ego, in one stream buffer.
   detail::BuildDynamicScene(snapshot, m.dynamic);
   m.sky.clear();
@@ -737,5 +745,7 @@ void CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig,
 std::size_t CameraRenderer::static_triangle_count() const {
   return impl_->scene.vertices.size() / 3;
 }
+
+std::size_t CameraRenderer::drawn_triangle_count() const { return impl_->drawn_vertices / 3; }
 
 }  // namespace loopbench::render

@@ -448,6 +448,36 @@ TEST(Camera, TheSameSnapshotRendersToIdenticalBytes) {
   }
 }
 
+// Occlusion culling leaves out only what building walls hide: the same pictures, depth and
+// semantics byte for byte as drawing everything in view, with fewer triangles.
+TEST(Camera, OcclusionCullingChangesNoPixelAndDrawsLess) {
+  CameraRenderer everything(Town(), {.occlusion_culling = false});
+  SceneSnapshot down_the_street = BusyStreet(*Bench2DriveWeather(19));  // night: light pools
+  SceneSnapshot at_the_junction = BusyStreet(*Bench2DriveWeather(0));
+  at_the_junction.ego.pose = {{201.75, 196.0}, 0.3};
+  SceneSnapshot between_blocks = EgoNorthbound(60.0);
+  between_blocks.ego.pose.heading = 2.0;
+  // Larger than the other tests' images: slivers seen through the gaps between buildings
+  // are a pixel or two wide.
+  std::vector<CameraSpec> rig = SmallRig();
+  for (CameraSpec& camera : rig) {
+    camera.width = 800;
+    camera.height = 450;
+  }
+  for (const SceneSnapshot& snapshot : {down_the_street, at_the_junction, between_blocks}) {
+    const std::vector<CameraImage> culled = Renderer().Render(snapshot, rig);
+    const std::size_t culled_triangles = Renderer().drawn_triangle_count();
+    const std::vector<CameraImage> all = everything.Render(snapshot, rig);
+    EXPECT_LT(culled_triangles, everything.drawn_triangle_count());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      // Compared whole (EXPECT_TRUE, not EXPECT_EQ: a failure would print 1.4 MB of bytes).
+      EXPECT_TRUE(culled[i].bgra == all[i].bgra) << all[i].id;
+      EXPECT_TRUE(culled[i].semantic == all[i].semantic) << all[i].id;
+      EXPECT_TRUE(culled[i].depth == all[i].depth) << all[i].id;
+    }
+  }
+}
+
 TEST(Camera, WritesTheSamplePictureSet) {
   const SceneSnapshot noon = BusyStreet(*Bench2DriveWeather(0));
   MaybeWriteSamples("noon", noon, Renderer().Render(noon, SmallRig()));

@@ -96,6 +96,9 @@ struct CameraRendererOptions {
   int max_height{4096};             ///< pixels.
   double max_view_distance{400.0};  ///< m; geometry farther than this is not drawn.
   double detail_distance{120.0};    ///< m; windows and street lamps farther are not drawn.
+  /// Skip, per camera, the tiles and objects that nearer building walls hide (conservative:
+  /// the pictures are the same byte for byte; off only to check that or to measure it).
+  bool occlusion_culling{true};
 };
 
 /// Where the lamp of `state` (kRed, kYellow or kGreen) of the traffic light at `line` is: the
@@ -158,6 +161,10 @@ class CameraRenderer {
 
   /// Triangles in the static scene's vertex buffers.
   std::size_t static_triangle_count() const;
+
+  /// Triangles the last Render or RenderInto submitted, summed over its cameras (sky and
+  /// rain included).
+  std::size_t drawn_triangle_count() const;
 
  private:
   struct Impl;
