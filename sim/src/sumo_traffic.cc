@@ -10,17 +10,9 @@
 #include <stdexcept>
 #include <utility>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
-#pragma GCC diagnostic ignored "-Woverloaded-virtual"
-#include <libsumo/libsumo.h>
-#pragma GCC diagnostic pop
-
 #include "loopbench/common/time.h"
+
+#include "libsumo_headers.h"
 
 namespace loopbench::sim {
 namespace {
