@@ -28,14 +28,21 @@ const routes::RoadNetwork& Town() {
   return network;
 }
 
-render::CameraRenderer& Renderer() {
+render::CameraRenderer& Renderer(bool occlusion_culling = true) {
+  // llvmpipe reads its thread count when the first context is made; one core unless the
+  // caller says otherwise.
   static const std::unique_ptr<render::CameraRenderer> renderer = [] {
-    // llvmpipe reads its thread count when the first context is made; one core unless the
-    // caller says otherwise.
     setenv("LP_NUM_THREADS", "1", 0);
     return std::make_unique<render::CameraRenderer>(Town());
   }();
-  return *renderer;
+  if (occlusion_culling) return *renderer;
+  // The same town drawing everything in view: what occlusion culling saves, in the same run.
+  static const std::unique_ptr<render::CameraRenderer> unculled = [] {
+    setenv("LP_NUM_THREADS", "1", 0);
+    return std::make_unique<render::CameraRenderer>(
+        Town(), render::CameraRendererOptions{.occlusion_culling = false});
+  }();
+  return *unculled;
 }
 
 // The ego 25 m before the signalised junction c, northbound, in traffic: 40 vehicles (cars,
@@ -130,8 +137,8 @@ double MillisecondsPer(int runs, auto&& work) {
 
 // One six-view frame set. Counters: the floor (median process CPU time of 15 bare clears with
 // read-back just before the timed loop) and the ratio to it of the median of 9 frame sets.
-void SixViews(benchmark::State& state, bool extras, bool night = false) {
-  render::CameraRenderer& renderer = Renderer();
+void SixViews(benchmark::State& state, bool extras, bool night = false, bool culling = true) {
+  render::CameraRenderer& renderer = Renderer(culling);
   const std::vector<CameraSpec> rig =
       Rig(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), extras);
   render::SceneSnapshot snapshot = BusyJunction();
@@ -150,10 +157,21 @@ void SixViews(benchmark::State& state, bool extras, bool night = false) {
   }
   state.counters["floor_ms"] = floor_ms;
   state.counters["ratio_to_floor"] = frame_ms / floor_ms;
+  state.counters["triangles"] = static_cast<double>(renderer.drawn_triangle_count());
 }
 
 void BM_SixViews(benchmark::State& state) { SixViews(state, false); }
 BENCHMARK(BM_SixViews)
+    ->Args({1600, 900})
+    ->Args({800, 450})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+// Occlusion culling off (CameraRendererOptions::occlusion_culling): the same pictures.
+void BM_SixViewsNoOcclusionCulling(benchmark::State& state) {
+  SixViews(state, false, false, false);
+}
+BENCHMARK(BM_SixViewsNoOcclusionCulling)
     ->Args({1600, 900})
     ->Args({800, 450})
     ->MeasureProcessCPUTime()
