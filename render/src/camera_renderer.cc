@@ -186,11 +186,14 @@ class OcclusionMap {
       y1 = std::max(y1, c.y);
       near = std::min(near, c.w);
     }
-    const int i0 = std::max(0, static_cast<int>(std::floor(ToColumn(x0))));
-    const int i1 = std::min(kColumns - 1, static_cast<int>(std::floor(ToColumn(x1))));
-    const int j0 = std::max(0, static_cast<int>(std::floor(ToRow(y0))));
-    const int j1 = std::min(kRows - 1, static_cast<int>(std::floor(ToRow(y1))));
-    if (i0 > i1 || j0 > j1) return false;  // off screen: the frustum test decides
+    x0 = ToColumn(x0);
+    x1 = ToColumn(x1);
+    y0 = ToRow(y0);
+    y1 = ToRow(y1);
+    // Off screen: the frustum test decides.
+    if (x1 < 0.0 || y1 < 0.0 || x0 >= kColumns || y0 >= kRows) return false;
+    const int i0 = Floor(x0, kColumns), i1 = Floor(x1, kColumns);
+    const int j0 = Floor(y0, kRows), j1 = Floor(y1, kRows);
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         if (!(depth_[static_cast<std::size_t>(j * kColumns + i)] < near)) return false;
@@ -213,6 +216,14 @@ class OcclusionMap {
   }
   static double ToColumn(double x) { return 0.5 * (x + 1.0) * kColumns; }
   static double ToRow(double y) { return 0.5 * (y + 1.0) * kRows; }
+  // floor(v) or ceil(v) as a cell index, within [0, cells - 1] (casting stays defined for any
+  // camera, however far off the grid a corner projects).
+  static int Floor(double v, int cells) {
+    return static_cast<int>(std::floor(std::clamp(v, 0.0, cells - 1.0)));
+  }
+  static int Ceil(double v, int cells) {
+    return static_cast<int>(std::ceil(std::clamp(v, 0.0, cells - 1.0)));
+  }
 
   // Marks the cells lying wholly inside the triangle (in grid units) with `far` if nearer.
   void Triangle(const Clip& a0, const Clip& b0, const Clip& c0, float far) {
@@ -227,10 +238,10 @@ class OcclusionMap {
              s * ((cx - bx) * (py - by) - (cy - by) * (px - bx)) >= 0.0 &&
              s * ((ax - cx) * (py - cy) - (ay - cy) * (px - cx)) >= 0.0;
     };
-    const int i0 = std::max(0, static_cast<int>(std::floor(std::min({ax, bx, cx}))));
-    const int i1 = std::min(kColumns - 1, static_cast<int>(std::ceil(std::max({ax, bx, cx}))));
-    const int j0 = std::max(0, static_cast<int>(std::floor(std::min({ay, by, cy}))));
-    const int j1 = std::min(kRows - 1, static_cast<int>(std::ceil(std::max({ay, by, cy}))));
+    const int i0 = Floor(std::min({ax, bx, cx}), kColumns);
+    const int i1 = Ceil(std::max({ax, bx, cx}), kColumns);
+    const int j0 = Floor(std::min({ay, by, cy}), kRows);
+    const int j1 = Ceil(std::max({ay, by, cy}), kRows);
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         if (inside(i, j) && inside(i + 1, j) && inside(i, j + 1) && inside(i + 1, j + 1)) {
