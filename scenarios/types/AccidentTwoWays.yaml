@@ -16,10 +16,10 @@ actors:
   - {name: crashed2, kind: vehicle, spawn: {from: trigger, s: $distance + 16, stop_at_junction: true, lateral: 0.3 * $lane_width, side: $direction}}
 behaviour:
   parallel:
+    - criterion: {wrong_direction: off}  # for the whole scenario, as Bench2Drive's SwitchWrongDirectionTest
     - background: {leave_space_in_front: $distance + 36}
     - sequence:
         - wait: {ego_near: {point: crashed1, distance: 50}, delay: 5}
-        - criterion: {wrong_direction: off}
         - background: {change_opposite_behavior: {active: false}}
         - actor_flow:
             source: {point: crashed2, s: $flow_half_length, lane: opposite}

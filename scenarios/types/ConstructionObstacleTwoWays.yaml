@@ -24,10 +24,10 @@ actors:
   - {name: cone6, kind: static, model: cone, appear: trigger, spawn: {point: construction, s: 8, lateral: -0.425 * 3.5 + 2, side: $direction}}
 behaviour:
   parallel:
+    - criterion: {wrong_direction: off}  # for the whole scenario, as Bench2Drive's SwitchWrongDirectionTest
     - background: {remove_road_lane: route}
     - sequence:
         - wait: {ego_near: {point: construction, distance: 30}, delay: 5}
-        - criterion: {wrong_direction: off}
         - background: {change_opposite_behavior: {active: false}}
         - actor_flow:
             source: {from: trigger, s: $distance + $flow_half_length, stop_at_junction: true, lane: opposite}

@@ -17,13 +17,13 @@ actors:
     spawn: {from: trigger, s: $distance + 9, stop_at_junction: true, lateral: 0.275 * $lane_width}
 behaviour:
   parallel:
+    - criterion: {wrong_direction: off}  # for the whole scenario, as Bench2Drive's SwitchWrongDirectionTest
     - background: {leave_space_in_front: $distance + 29}
     - background: {change_road_behavior: {extra_space: 30}}
     - drive: {actor: bicycle1, speed: $bicycle_speed / 3.6, distance: $bicycle_drive_distance}
     - drive: {actor: bicycle2, speed: $bicycle_speed / 3.6, distance: $bicycle_drive_distance}
     - sequence:
         - wait: {ego_near: {point: bicycle1, distance: 50}, delay: 5}
-        - criterion: {wrong_direction: off}
         - background: {change_opposite_behavior: {spawn_distance: $frequency, source_distance: 2 * $frequency}}
     - sequence:
         - wait: {ego_passed: {actor: bicycle2, s: $bicycle_drive_distance}}

@@ -14,10 +14,10 @@ actors:
   - {name: parked, kind: vehicle, lights: on, spawn: {from: trigger, s: $distance, stop_at_junction: true, lateral: 0.35 * $lane_width, side: $direction}}
 behaviour:
   parallel:
+    - criterion: {wrong_direction: off}  # for the whole scenario, as Bench2Drive's SwitchWrongDirectionTest
     - background: {leave_space_in_front: $distance + 20}
     - sequence:
         - wait: {ego_near: {point: parked, distance: 50}, delay: 5}
-        - criterion: {wrong_direction: off}
         - background: {change_opposite_behavior: {active: false}}
         - actor_flow:
             source: {point: parked, s: $flow_half_length, lane: opposite}

@@ -15,6 +15,7 @@ actors:
   - {name: parked, kind: vehicle, spawn: {from: trigger, s: $distance, lane: $direction, lateral: -($lane_width - 0.95) / 4, side: $direction}}
 behaviour:
   parallel:
+    - criterion: {wrong_direction: off}  # for the whole scenario, as Bench2Drive's SwitchWrongDirectionTest
     - background: {leave_space_in_front: $distance + 20}
     - sequence:
         - wait:
@@ -24,7 +25,6 @@ behaviour:
         - open_door: {actor: parked, side: left}
         - background: {stop_back_vehicles: true}
         - wait: {time: 5}
-        - criterion: {wrong_direction: off}
         - background: {change_opposite_behavior: {active: false}}
         - actor_flow:
             source: {point: alongside, s: $flow_half_length, lane: opposite}
