@@ -64,6 +64,21 @@ bool BoxesOverlap(const Pose2& a, double a_length, double a_width, const Pose2& 
   return true;
 }
 
+/// What the world shows of a newly added actor.
+ActorView ViewOf(const ActorSpec& spec, ActorId id, bool background) {
+  ActorView view;
+  view.id = id;
+  view.kind = spec.kind;
+  view.subtype = spec.subtype;
+  view.pose = spec.pose;
+  view.length = spec.length;
+  view.width = spec.width;
+  view.height = spec.height;
+  view.lights_on = spec.lights_on;
+  view.background = background;
+  return view;
+}
+
 }  // namespace
 
 struct World::Impl final : ControllerContext {
@@ -133,15 +148,7 @@ struct World::Impl final : ControllerContext {
                   Distance(record.view.pose.position, slot.pose.position) <= kParkedScenarioGap;
       }
       if (blocked) continue;  // tried again later
-      ActorView view;
-      view.id = ActorId{next_actor_id++};
-      view.kind = spec.kind;
-      view.subtype = spec.subtype;
-      view.pose = spec.pose;
-      view.length = spec.length;
-      view.width = spec.width;
-      view.height = spec.height;
-      view.background = true;
+      const ActorView view = ViewOf(spec, ActorId{next_actor_id++}, /*background=*/true);
       parked[view.id] = view;
       slot.parked = view.id;
       slot.state = SlotState::kFilled;
@@ -223,16 +230,7 @@ struct World::Impl final : ControllerContext {
   ActorId Add(const ActorSpec& spec) {
     const ActorId id{next_actor_id++};
     Scripted record;
-    ActorView& view = record.view;
-    view.id = id;
-    view.kind = spec.kind;
-    view.subtype = spec.subtype;
-    view.pose = spec.pose;
-    view.length = spec.length;
-    view.width = spec.width;
-    view.height = spec.height;
-    view.lights_on = spec.lights_on;
-    view.background = false;
+    record.view = ViewOf(spec, id, /*background=*/false);
     record.body_pose = spec.pose;
     record.body_width = spec.width;
     record.door_extent = spec.door_extent;
