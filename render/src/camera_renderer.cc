@@ -14,6 +14,7 @@
 #include "loopbench/common/error.h"
 
 #include "gl_headers.h"
+#include "gl_program.h"
 #include "scene_geometry.h"
 
 namespace loopbench::render {
@@ -324,20 +325,6 @@ void main() {
   throw std::runtime_error("camera renderer (OSMesa/llvmpipe): " + what);
 }
 
-GLuint Compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok == 0) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    GlFailure(std::string("shader does not compile: ") + log);
-  }
-  return shader;
-}
-
 void SetUpAttributes() {
   const auto stride = static_cast<GLsizei>(sizeof(detail::Vertex));
   glEnableVertexAttribArray(0);
@@ -550,39 +537,14 @@ CameraRenderer::CameraRenderer(const routes::RoadNetwork& network,
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
-  const int attributes[] = {OSMESA_FORMAT,
-                            OSMESA_BGRA,
-                            OSMESA_DEPTH_BITS,
-                            0,
-                            OSMESA_STENCIL_BITS,
-                            0,
-                            OSMESA_ACCUM_BITS,
-                            0,
-                            OSMESA_PROFILE,
-                            OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION,
-                            3,
-                            OSMESA_CONTEXT_MINOR_VERSION,
-                            3,
-                            0};
-  m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+  m.context = detail::CreateCoreContext(OSMESA_BGRA);
   if (m.context == nullptr) {
     GlFailure(
         "OSMesaCreateContextAttribs could not create an OpenGL 3.3 core context; no camera "
         "images can be rendered (is Mesa's libosmesa6 with llvmpipe installed?)");
   }
   m.MakeCurrent();
-  const GLuint vertex = Compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fragment = Compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  m.program = glCreateProgram();
-  glAttachShader(m.program, vertex);
-  glAttachShader(m.program, fragment);
-  glLinkProgram(m.program);
-  GLint linked = 0;
-  glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
-  if (linked == 0) GlFailure("shader program does not link");
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  m.program = detail::BuildProgram(kVertexShader, kFragmentShader, "camera renderer");
   m.u = {glGetUniformLocation(m.program, "u_view_projection"),
          glGetUniformLocation(m.program, "u_eye"),
          glGetUniformLocation(m.program, "u_sun_direction"),
