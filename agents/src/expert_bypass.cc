@@ -25,6 +25,43 @@ constexpr double kEmergencyClear = 8.0;   // m the emergency vehicle's rear must
 constexpr double kLaneChangeRamp = 15.0;  // m over which the ego moves over a lane
 constexpr double kLaneChangeGap = 5.0;    // m bumper to bumper kept in the target lane
 constexpr double kLaneChangeTime = 3.0;   // s of closing speed the gap must also cover
+// An obstacle whose centre is less than this far left of the route is passed on the left, the
+// overtaking side (on a two-way road the opposite lane): one on the lane centre, as a
+// construction site's sign, leaves no room on the right without leaving the road.
+constexpr double kPassRightCentre = 0.5;  // m
+// Oncoming scenario cars (Bench2Drive's OppositeActorFlow BasicAgents) brake for a car in their
+// lane within 10 m + 1.6 v; the expert assumes a little less than their 4 m/s^2.
+constexpr double kOncomingBase = 10.0;        // m
+constexpr double kOncomingRatio = 1.6;        // s
+constexpr double kOncomingBraking = 3.0;      // m/s^2
+constexpr double kOncomingStopRoom = 5.0;     // m bumper to bumper left when both stand
+constexpr double kAbortBeforeObstacle = 1.0;  // m: a pass is given up only this far behind it
+
+/// Whether an oncoming car that brakes for the ego in its lane stops far enough away for the
+/// ego to be back in its own lane first: the ego (front at `ego_front`, `v0` m/s) accelerates
+/// at 1.5 m/s^2, to `v_pull` until `pull_end`, then to `v_max`, until its front reaches `clear`;
+/// the car (rear bumper facing the ego at `car_front`) comes at `speed` m/s until the ego is
+/// within its detection range with the ego fully shifted, then brakes.
+bool OncomingStopsBeyond(double ego_front, double v0, double v_pull, double pull_end, double v_max,
+                         double clear, double car_front, double speed) {
+  constexpr double kDt = 0.05;
+  double e = ego_front;
+  double v = v0;
+  double c = car_front;
+  double u = speed;
+  for (int step = 0; step < 600 && e < clear; ++step) {
+    const double target = e < pull_end ? v_pull : v_max;
+    v = v < target ? std::min(target, v + 1.5 * kDt) : target;
+    // It sees the ego only once the ego is well into its lane: from the full shift on.
+    if (e >= pull_end && c - e < kOncomingBase + kOncomingRatio * u) {
+      u = std::max(0.0, u - kOncomingBraking * kDt);
+    }
+    e += v * kDt;
+    c -= u * kDt;
+    if (c - e < kOncomingStopRoom) return false;
+  }
+  return e >= clear;
+}
 }  // namespace
 
 void ExpertPlanner::YieldToEmergency(const Observation& observation) {
@@ -108,6 +145,7 @@ void ExpertPlanner::YieldToEmergency(const Observation& observation) {
   }
   bypass_ = profile;
   passing_.clear();
+  bypass_cluster_.clear();
   emergency_ = vehicle.id;
 }
 
@@ -173,19 +211,25 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
             [](const Blocker& x, const Blocker& y) { return x.s_first < y.s_first; });
 
   // Obstacles closer together than a car can slot in between are passed in one go.
-  const bool pass_left = (blockers[0].low + blockers[0].high) / 2.0 < 0.0;
-  double s_last = blockers[0].s_last;
-  double edge = pass_left ? blockers[0].high : blockers[0].low;
-  std::vector<size_t> cluster{blockers[0].actor};
-  for (size_t k = 1; k < blockers.size(); ++k) {
-    if (blockers[k].s_first - s_last > 12.0) break;
-    s_last = std::max(s_last, blockers[k].s_last);
-    edge = pass_left ? std::max(edge, blockers[k].high) : std::min(edge, blockers[k].low);
-    cluster.push_back(blockers[k].actor);
-  }
-  const double offset = pass_left ? edge + ego_half_width + params_.bypass_margin
-                                  : edge - ego_half_width - params_.bypass_margin;
-  if (std::abs(offset) > 4.5) return;  // more than a lane: not a pass we can make
+  double s_last = 0.0;
+  double offset = 0.0;
+  std::vector<size_t> cluster;
+  const auto plan_side = [&](bool left) {
+    s_last = blockers[0].s_last;
+    double edge = left ? blockers[0].high : blockers[0].low;
+    cluster.assign(1, blockers[0].actor);
+    for (size_t k = 1; k < blockers.size(); ++k) {
+      if (blockers[k].s_first - s_last > 12.0) break;
+      s_last = std::max(s_last, blockers[k].s_last);
+      edge = left ? std::max(edge, blockers[k].high) : std::min(edge, blockers[k].low);
+      cluster.push_back(blockers[k].actor);
+    }
+    offset = left ? edge + ego_half_width + params_.bypass_margin
+                  : edge - ego_half_width - params_.bypass_margin;
+    return std::abs(offset) <= 4.5;  // more than a lane: not a pass we can make
+  };
+  const bool pass_left = (blockers[0].low + blockers[0].high) / 2.0 < kPassRightCentre;
+  if (!plan_side(pass_left) && !plan_side(!pass_left)) return;
 
   const double s_first = blockers[0].s_first;
   LateralProfile profile;
@@ -208,6 +252,9 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
   if (BypassIsClear(observation, profile, cluster)) {
     bypass_ = profile;
     passing_.clear();
+    bypass_cluster_.clear();
+    for (const size_t a : cluster) bypass_cluster_.push_back(actors[a].id);
+    bypass_rear_ = s_first;
     for (const size_t a : cluster) {
       if (Norm(actors[a].velocity) > 0.3) passing_.push_back(actors[a].id);
     }
@@ -255,9 +302,24 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
       // Passing a moving cyclist takes longer than modelled and may be stretched: only with
       // no oncoming car in sight.
       if (passing_movers) return false;
-      if (s_actor + along * (t_exit + 1.5) < s_exit + 10.0) return false;
+      if (s_actor + along * (t_exit + 1.5) >= s_exit + 10.0) continue;
+      // It would meet the ego before the exit: a scenario car brakes for the ego in its lane
+      // (background cars are not relied on); enough if it stops beyond where the ego is back in.
+      if (actor.background || actor.kind != ActorKind::kVehicle) return false;
+      const double ego_front = s_ego + ego.length / 2.0;
+      const double clear = s_exit + params_.bypass_ramp / 2.0 + ego.length / 2.0;
+      if (!OncomingStopsBeyond(ego_front, v0, v_pull, arc_[profile.full_start] + ego.length / 2.0,
+                               v_max, clear, s_actor - actor.length / 2.0, -along)) {
+        return false;
+      }
     } else if (along <= 0.5) {
-      if (s_actor > s_ego - 5.0 && s_actor < s_exit + 10.0) return false;
+      // Standing: in the way unless it stands beyond where the ego is back in its lane (as
+      // an oncoming car that stopped for the ego does).
+      const double clear = s_exit + params_.bypass_ramp / 2.0 + ego.length / 2.0;
+      if (s_actor > s_ego - 5.0 && s_actor < s_exit + 10.0 &&
+          s_actor - actor.length / 2.0 < clear + kOncomingStopRoom) {
+        return false;
+      }
     } else {
       if (s_actor < s_ego + 5.0 && s_actor > s_ego - 40.0 && along > v0 + 1.0) return false;
       // Slower and ahead: only if the ego would catch it up before it is back in its lane.
@@ -270,6 +332,28 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
 }
 
 void ExpertPlanner::KeepBypassPastMovers(const Observation& observation) {
+  if (bypass_.offset != 0.0 && passing_.empty() && emergency_.is_null() &&
+      !bypass_cluster_.empty() && observation.actors != nullptr) {
+    // Not yet beside the obstacles and the gap closed (a car came into view, or one stopped in
+    // the lane the pass uses): back into the lane behind them and wait for the next gap,
+    // rather than end up facing it in its lane.
+    const double s_front = arc_[follower_.index()] + observation.ego.length / 2.0;
+    if (s_front < bypass_rear_ - kAbortBeforeObstacle) {
+      std::vector<size_t> cluster;
+      const auto& actors = *observation.actors;
+      for (size_t a = 0; a < actors.size(); ++a) {
+        if (std::find(bypass_cluster_.begin(), bypass_cluster_.end(), actors[a].id) !=
+            bypass_cluster_.end()) {
+          cluster.push_back(a);
+        }
+      }
+      if (!BypassIsClear(observation, bypass_, cluster)) {
+        bypass_ = LateralProfile{};
+        bypass_cluster_.clear();
+      }
+    }
+    return;
+  }
   if (bypass_.offset == 0.0 || passing_.empty() || observation.actors == nullptr) return;
   const DenseRoute& route = *observation.dense_route;
   const size_t start = follower_.index();

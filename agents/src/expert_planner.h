@@ -73,7 +73,9 @@ class ExpertPlanner final : public Planner {
   /// `held` up by them) and slow cyclists in the lane: sets bypass_ when the gap to other
   /// traffic (oncoming included) allows it, else waiting_for_gap_.
   void PlanBypass(const Observation& observation, bool held);
-  /// Keeps an active pass shifted until the moving cyclists it passes are well behind.
+  /// Keeps an active pass shifted until the moving cyclists it passes are well behind, and
+  /// gives a pass up (back into the lane behind the obstacles) while the ego is not yet beside
+  /// them and oncoming traffic no longer leaves the gap.
   void KeepBypassPastMovers(const Observation& observation);
   /// Whether traffic other than the obstacles leaves room for the pass in `profile`.
   bool BypassIsClear(const Observation& observation, const LateralProfile& profile,
@@ -112,6 +114,8 @@ class ExpertPlanner final : public Planner {
   double held_since_{0.0};       ///< s: last time the ego moved at 1 m/s or more.
   std::map<ActorId, Track> tracks_;
   std::vector<ActorId> passing_;         ///< Moving actors the active pass goes around.
+  std::vector<ActorId> bypass_cluster_;  ///< Stopped obstacles the active pass goes around.
+  double bypass_rear_{0.0};              ///< m of arc: the rear of the first of them.
   ActorId emergency_;                    ///< Emergency vehicle the active shift lets by.
   double emergency_wait_speed_{1e9};     ///< m/s cap to fall behind a car in the lane moved to.
   std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.

@@ -192,6 +192,11 @@ def generate():
         for name, extra in [("AccidentTwoWays", {}), ("ConstructionObstacleTwoWays", {}), ("ParkedObstacleTwoWays", {})]:
             town, pts, _ = two_way(i, length=130)
             p = {"distance": w.u(40, 44), "frequency_min": w.u(32, 63), "frequency_max": w.u(109, 184), "flow_half_length": 60}
+            if name != "ParkedObstacleTwoWays":
+                # The template's 105 m (catalogue: 1.5 v + 30 m at 50 km/h): the oncoming cars
+                # come from beyond the route's end, as in Bench2Drive, not from 50 m past the
+                # obstacle, where they appear after the ego has judged the gap.
+                del p["flow_half_length"]
             w.write(name, i + 1, town, pts, 12, p, "obstacle on the single-lane two-way road of %s" % town)
         town, pts, _ = two_way(i, length=134)
         w.write("HazardAtSideLaneTwoWays", i + 1, town, pts, 11,

@@ -23,7 +23,8 @@ behaviour:
         - background: {change_opposite_behavior: {active: false}}
         - actor_flow:
             source: {point: crashed2, s: $flow_half_length, lane: opposite}
-            sink: {point: crashed1, s: -$flow_half_length, lane: opposite}
+            # The sink stops at the route's start (a dead end may come before L).
+            sink: {from: trigger, s: $distance + 10 - $flow_half_length, stop_at_junction: true, lane: opposite}
             speed: 13.89
             gap: [$frequency_min, $frequency_max]
             brakes: true

@@ -30,7 +30,10 @@ behaviour:
         - wait: {ego_near: {point: construction, distance: 30}, delay: 5}
         - background: {change_opposite_behavior: {active: false}}
         - actor_flow:
-            source: {from: trigger, s: $distance + $flow_half_length, stop_at_junction: true, lane: opposite}
+            # Bench2Drive's L = 1.5 v + 30 m either side of C. The source is measured along the
+            # road, not the route, so it lies beyond the route's end as in Bench2Drive; the sink
+            # stops at the route's start (a dead end may come before L).
+            source: {point: construction, s: $flow_half_length, lane: opposite}
             sink: {from: trigger, s: $distance - $flow_half_length, stop_at_junction: true, lane: opposite}
             speed: 13.89
             gap: [$frequency_min, $frequency_max]

@@ -35,6 +35,10 @@ target_compile_definitions(agents_test PRIVATE ${LOOPBENCH_AGENT_TEST_DEFINITION
 add_dependencies(agents_test loopbench_test_plugin loopbench_test_plugin_old
   loopbench_test_plugin_noentry loopbench_example_plugin my_planner)
 
+loopbench_add_test(agents_expert_bypass_test SOURCES expert_bypass_test.cc
+  DEPS loopbench::agents LABEL unit)
+target_include_directories(agents_expert_bypass_test PRIVATE ${CMAKE_SOURCE_DIR}/agents/src)
+
 loopbench_add_test(agents_integration_test SOURCES ways_in_integration_test.cc
   DEPS loopbench::runner loopbench::agents loopbench::scenarios loopbench::metrics
   LABEL integration)

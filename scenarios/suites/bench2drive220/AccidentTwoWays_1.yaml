@@ -9,4 +9,3 @@ parameters:
   distance: 41
   frequency_min: 45
   frequency_max: 178
-  flow_half_length: 60

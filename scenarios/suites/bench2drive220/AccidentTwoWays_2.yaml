@@ -9,4 +9,3 @@ parameters:
   distance: 41
   frequency_min: 59
   frequency_max: 156
-  flow_half_length: 60

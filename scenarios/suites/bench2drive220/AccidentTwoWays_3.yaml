@@ -9,4 +9,3 @@ parameters:
   distance: 42
   frequency_min: 41
   frequency_max: 129
-  flow_half_length: 60

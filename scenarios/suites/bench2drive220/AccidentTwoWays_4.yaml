@@ -9,4 +9,3 @@ parameters:
   distance: 42
   frequency_min: 60
   frequency_max: 171
-  flow_half_length: 60

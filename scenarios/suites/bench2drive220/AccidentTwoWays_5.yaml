@@ -9,4 +9,3 @@ parameters:
   distance: 41
   frequency_min: 47
   frequency_max: 116
-  flow_half_length: 60

@@ -9,4 +9,3 @@ parameters:
   distance: 42
   frequency_min: 48
   frequency_max: 111
-  flow_half_length: 60

@@ -9,4 +9,3 @@ parameters:
   distance: 42
   frequency_min: 47
   frequency_max: 179
-  flow_half_length: 60

@@ -9,4 +9,3 @@ parameters:
   distance: 40
   frequency_min: 52
   frequency_max: 154
-  flow_half_length: 60

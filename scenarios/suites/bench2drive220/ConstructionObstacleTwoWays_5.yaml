@@ -9,4 +9,3 @@ parameters:
   distance: 43
   frequency_min: 45
   frequency_max: 143
-  flow_half_length: 60

@@ -1,0 +1,94 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// The expert's obstacle passing (agents/src/expert_bypass.cc): which side it passes on and
+// when it gives a pass up.
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "expert_planner.h"
+
+namespace loopbench::agents {
+namespace {
+
+class ExpertBypassTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (int i = 0; i <= 300; ++i) {
+      route_.points.push_back(
+          {{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, 13.89});
+    }
+    observation_.dense_route = &route_;
+    observation_.actors = &actors_;
+    observation_.stop_lines = &stop_lines_;
+    observation_.signals = &signals_;
+    observation_.ego.pose = {{15.0, 0.0}, 0.0};
+  }
+
+  static ActorView Still(std::uint32_t id, double x, double y, double length, double width) {
+    ActorView actor;
+    actor.id = ActorId{id};
+    actor.pose = {{x, y}, 0.0};
+    actor.length = length;
+    actor.width = width;
+    return actor;
+  }
+
+  /// Steps the standing ego for `ticks` ticks of 0.05 s from `*tick` on; the last control.
+  VehicleControl Hold(ExpertPlanner& expert, int ticks, int* tick) {
+    VehicleControl control;
+    for (int k = 0; k < ticks; ++k, ++*tick) {
+      observation_.time = 0.05 * *tick;
+      control = expert.Step(observation_);
+    }
+    return control;
+  }
+
+  DenseRoute route_;
+  std::vector<ActorView> actors_;
+  std::vector<StopLine> stop_lines_;
+  std::vector<SignalState> signals_;
+  Observation observation_;
+};
+
+// ConstructionObstacleTwoWays: a sign on the lane centre, cones along the left edge and across
+// the lane. Right of them is no lane (the road's edge): the pass goes left, into the opposite
+// lane, not off the road.
+TEST_F(ExpertBypassTest, PassesAConstructionSiteOnTheLeftNotOffTheRoad) {
+  actors_ = {Still(1, 25.0, 0.0, 0.6, 2.0),  // the warning sign, on the lane centre
+             Still(2, 32.0, 0.0, 1.5, 1.5),  // debris
+             Still(3, 32.0, 1.49, 0.4, 0.4), Still(4, 34.0, 1.49, 0.4, 0.4),
+             Still(5, 36.0, 1.49, 0.4, 0.4), Still(6, 38.0, 1.49, 0.4, 0.4),
+             Still(7, 38.0, 0.49, 0.4, 0.4), Still(8, 38.0, -0.51, 0.4, 0.4)};
+  ExpertPlanner expert;
+  expert.Reset(0);
+  int tick = 0;
+  const VehicleControl control = Hold(expert, 60, &tick);  // 3 s held up behind it
+  EXPECT_LT(control.steer, -0.05);                         // CARLA: negative steer turns left
+  EXPECT_GT(control.throttle, 0.0);
+}
+
+// AccidentTwoWays: the pass has begun when an oncoming car stops in the lane it uses, ahead of
+// the obstacle. The expert moves back into its own lane behind the obstacle and waits, instead
+// of ending up nose to nose with it.
+TEST_F(ExpertBypassTest, GivesUpAPassWhenAnOncomingCarStopsInTheLaneItUses) {
+  actors_ = {Still(1, 30.0, -1.0, 4.5, 1.9)};  // a crashed car, right of the lane centre
+  ExpertPlanner expert;
+  expert.Reset(0);
+  int tick = 0;
+  const VehicleControl pulling_out = Hold(expert, 60, &tick);
+  ASSERT_LT(pulling_out.steer, -0.05);  // the pass has begun
+  ActorView oncoming = Still(2, 45.0, 3.5, 4.5, 1.9);
+  oncoming.pose.heading = std::numbers::pi;
+  actors_.push_back(oncoming);
+  const VehicleControl back = Hold(expert, 5, &tick);
+  EXPECT_GT(back.steer, -0.01);  // no longer steering out
+  EXPECT_GT(back.brake, 0.0);
+  // It stays given up while the car stands there, and passes once the lane is clear again.
+  EXPECT_GT(Hold(expert, 60, &tick).steer, -0.01);
+  actors_.pop_back();
+  EXPECT_LT(Hold(expert, 60, &tick).steer, -0.05);
+}
+
+}  // namespace
+}  // namespace loopbench::agents
