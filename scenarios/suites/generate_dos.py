@@ -24,6 +24,17 @@ TOWNS = {
     "town04_arterial": dict(junctions=[(200, 0)], lanes=[5.25, 1.75], width=3.5, sidewalk=9.75, stop=17.25,
                             approaches="EW", arm=182),
 }
+# The left turn from the inner lane through the signalised four-way as the route planner drives
+# it (junction frame (f, x), read off planned routes), for DOS_03's line of sight.
+LEFT_TURN = {
+    "town01_grid": [(-11.1, 1.8), (-10.1, 1.6), (-9.1, 1.5), (-8.1, 1.3), (-7.1, 1.2), (-6.1, 1.0), (-5.2, 0.8),
+                    (-3.4, -0.2), (-2.6, -0.8), (-1.7, -1.3), (-1.1, -2.0), (-0.6, -2.9), (-0.1, -3.7),
+                    (0.4, -4.6), (1.0, -5.4), (1.2, -7.4), (1.4, -8.4), (1.5, -9.4), (1.7, -10.4), (1.8, -11.4)],
+    "town04_arterial": [(-17.3, 1.8), (-16.4, 1.6), (-12.4, 0.8), (-11.4, 0.7), (-10.5, 0.5), (-9.5, 0.3),
+                        (-8.6, -0.1), (-7.0, -1.3), (-6.2, -2.0), (-5.4, -2.6), (-4.7, -3.2), (-3.1, -4.4),
+                        (-2.7, -5.3), (-2.3, -6.3), (-1.8, -7.2), (0.2, -11.7), (0.5, -12.7), (1.1, -18.6),
+                        (1.3, -19.6), (1.6, -22.6)],
+}
 HEADING = {"N": (0.0, 1.0), "E": (1.0, 0.0), "S": (0.0, -1.0), "W": (-1.0, 0.0)}
 
 
@@ -176,33 +187,164 @@ def dos02(rng, i):
     return name
 
 
+# DOS_03 in the junction frame, points (f, x): the ego (the scripted ego of the suite check,
+# tests/scenarios/dos_occlusion_test.cc) drives its route at a steady speed and stops 15 m short
+# of C, waiting to turn; the truck drives at 2 m/s down the inner oncoming lane and turns left
+# across the junction; the car waits 1.5 s, then keeps its time to C equal to the ego's (a
+# stopped ego stops it), then 7 m/s once within 12 m of C. Lanes are straight, the turns
+# LEFT_TURN.
+DOS03_WINDOW = 20.0  # s after T the check samples
+TICK = 0.05  # s
+DOS03_STOP = 15.0  # m short of C the scripted ego waits
+
+
+def _path(points):
+    cum = [0.0]
+    for p, q in zip(points, points[1:]):
+        cum.append(cum[-1] + math.dist(p, q))
+    return points, cum
+
+
+def _path_at(path, s):
+    """(point, heading) at arc length s along a path, clamped to its ends."""
+    points, cum = path
+    s = min(max(s, 0.0), cum[-1])
+    i = 1
+    while i < len(points) - 1 and cum[i] < s:
+        i += 1
+    p, q = points[i - 1], points[i]
+    t = (s - cum[i - 1]) / (cum[i] - cum[i - 1]) if cum[i] > cum[i - 1] else 0.0
+    return (p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t), math.atan2(q[1] - p[1], q[0] - p[0])
+
+
+def _box_meets(a, b, box):
+    """Whether segment a-b meets a box (centre, heading, half length, half width)."""
+    (cf, cx), h, hl, hw = box
+    c, s = math.cos(h), math.sin(h)
+    loc = [((p[0] - cf) * c + (p[1] - cx) * s, -(p[0] - cf) * s + (p[1] - cx) * c) for p in (a, b)]
+    return _segment_meets(loc[0], loc[1], (0.0, 0.0, hl, hw))
+
+
+def line_of_sight_turned(eye, target, occluders, n=8):
+    """line_of_sight for boxes with headings: the share of the target's facing outline samples
+    that a straight ray from the eye reaches past every occluder."""
+    (cf, cx), h, hl, hw = target
+    c, s = math.cos(h), math.sin(h)
+    facing = seen = 0
+    for k in range(n):
+        t = (k + 0.5) / n
+        for lx, ly, nx, ny in ((hl, -hw + 2 * hw * t, 1, 0), (-hl, -hw + 2 * hw * t, -1, 0),
+                               (-hl + 2 * hl * t, hw, 0, 1), (-hl + 2 * hl * t, -hw, 0, -1)):
+            point = (cf + lx * c - ly * s, cx + lx * s + ly * c)
+            normal = (nx * c - ny * s, nx * s + ny * c)
+            if (eye[0] - point[0]) * normal[0] + (eye[1] - point[1]) * normal[1] <= 0:
+                continue
+            facing += 1
+            seen += not any(_box_meets(eye, point, o) for o in occluders)
+    return seen / facing if facing else 0.0
+
+
+def dos03_hidden_stretch(town, a, b_in, b_out, f_t, truck_f, target_x, conflict, speed):
+    """The longest stretch (s) the front camera sees nothing of the car while the scripted ego
+    waits to turn, and whether it sees the car again (half of it) after that stretch."""
+    turn = LEFT_TURN[town]
+    ego_path = _path([(f_t - 2.0, a)] + turn + [(turn[-1][0], turn[-1][1] - 40.0)])
+    # The truck's left turn is the ego's, half a turn round the junction centre.
+    truck_path = _path([(truck_f, -b_in)] + [(-f, -x) for f, x in turn] + [(-turn[-1][0], target_x)])
+    car = [truck_f + 15.0, -b_out]
+    ego_s = truck_s = 0.0
+    phase, kept = "wait", 0.0
+    run = best = 0
+    seen_after = False
+    for tick in range(int(DOS03_WINDOW / TICK)):
+        ego, ego_h = _path_at(ego_path, ego_s)
+        truck, truck_h = _path_at(truck_path, truck_s)
+        eye = (ego[0] + 0.8 * math.cos(ego_h), ego[1] + 0.8 * math.sin(ego_h))
+        seen = line_of_sight_turned(eye, ((car[0], car[1]), math.pi, 2.1, 0.95), [(truck, truck_h, 2.6, 1.3)])
+        run = run + 1 if seen == 0.0 else 0
+        if run > best:
+            best, seen_after = run, False
+        seen_after = seen_after or (best > 0 and seen >= 0.5)
+        wait = math.dist(ego, conflict) < DOS03_STOP
+        v = 0.0 if wait else speed
+        car_distance = math.dist(car, conflict)
+        if phase == "wait" and tick * TICK >= 1.5:
+            phase = "sync"
+        if phase == "sync":
+            ego_distance = math.dist(ego, conflict)
+            car_v = min(40.0, car_distance / (ego_distance / v)) if v > 0.1 else 0.0
+            if car_distance < 12.0:
+                phase = "keep"
+        elif phase == "keep":
+            car_v = 7.0 if kept < 20.0 else 0.0
+            kept += car_v * TICK
+        else:
+            car_v = 0.0
+        car[0] -= car_v * TICK
+        ego_s += v * TICK
+        truck_s += 2.0 * TICK
+    return best * TICK, seen_after
+
+
 def dos03(rng, i):
-    town, g, approach, centre = junction_case(rng, i, 3)
+    # The catalogue's geometry (3.5): T 24-37 m before the crossing road, the truck 40-54.5 m
+    # ahead of T just past the junction. Of the built-in four-ways with two lanes each way only
+    # town01_grid's (stop lines 11 m from the centre) fits it for every waiting ego:
+    # town08_dos_wide's (29.5 m) puts the truck 67 m or more ahead of T, where it never hid the
+    # car; on town04_arterial's (17.25 m) a slow ego (5 m/s) lets the car close up on the truck
+    # before it waits, and no placement in the ranges hides it then.
+    town = "town01_grid"
+    g = TOWNS[town]
+    approach = g["approaches"][i % len(g["approaches"])]
+    centre = g["junctions"][0]
     r, lanes = g["stop"], g["lanes"]
     a = lanes[-1]                 # ego in the innermost lane (it turns left)
     b_in, b_out = lanes[-1], lanes[-2]  # oncoming innermost (truck) and the one right of it (car)
-    d_t = rng.uniform(max(4.0, 24.0 - r + a), 18.0)  # T to the stop line
-    f_t = -(r + d_t)
+    # C where the car's lane (x = -b_out) crosses the ego's turn (an arc from the stop line).
+    rad = r + a
+    fc = -r + math.sqrt(max(rad ** 2 - (r - b_out) ** 2, 0.0))
+    for attempt in range(200):
+        # T to the crossing road's near lane (the truck target's lon), 24-36.5 m.
+        d_t = rng.uniform(max(4.0, 24.0 - r + b_in), 36.5 - r + b_in)
+        f_t = -(r + d_t)
+        # The truck 40-54.5 m ahead of T, its rear past the oncoming stop line.
+        lo = max(40.0, r + 3.3 - f_t)
+        if lo > 54.5:
+            continue
+        truck_f = f_t + rng.uniform(lo, 54.5)
+        target_x = a + rng.uniform(max(17.0, r + 4.0 - a), 26.5)  # lat 17-26.5 m
+        # Every case hides the car behind the truck for a stretch (2 s here, 1 s in the check)
+        # and shows it again, for a slow and a fast ego waiting to turn.
+        if all(h >= 2.0 and again for h, again in (
+                dos03_hidden_stretch(town, a, b_in, b_out, f_t, truck_f, target_x, (fc, -b_out), v)
+                for v in (5.0, 9.0))):
+            break
+    else:
+        raise SystemExit(f"DOS_03_{i + 1}: no truck placement hides the car")
     s_t = round(rng.uniform(11.5, 25.0), 1)
     start = world(centre, approach, f_t - s_t, a)
     end = world(centre, approach, a, -(r + 40.0))  # 40 m into the road on the left
-    # The ego's route: an arc from the stop line to the left road's inner lane; C where the car's
-    # lane (x = -b_out) crosses it.
-    rad = r + a
-    fc = -r + math.sqrt(max(rad ** 2 - (r - b_out) ** 2, 0.0))
     conflict = world(centre, approach, fc, -b_out)
-    lon = rng.uniform(40.0, 54.5)
-    truck_f = max(f_t + lon, r + 4.0)
     truck = world(centre, approach, truck_f, -b_in)
-    target = world(centre, approach, -b_in, r + rng.uniform(6.0, 14.0))
+    target = world(centre, approach, -b_in, target_x)
     bg = rng.choice([0, 10, 20, 30])
     name = f"DOS_03_{i + 1}"
-    write(name, f"DOS_03 case {i + 1}: left turn at {centre} on {town} from the {approach}-bound approach.",
+    write(name, f"DOS_03 case {i + 1}: left turn at {centre} on {town} from the {approach}-bound approach; "
+          f"truck {round(truck_f - f_t, 1)} m ahead of T.",
           f"name: {name}\nextends: DOS_03\ntown: {town}\nkeypoints: [{fmt(start)}, {fmt(end)}]\n"
           f"trigger: {{from: route, s: {s_t}}}\nbackground_vehicles: {bg}\n"
           f"parameters:\n  truck_x: {truck[0]}\n  truck_y: {truck[1]}\n  target_x: {target[0]}\n"
           f"  target_y: {target[1]}\n  conflict_x: {conflict[0]}\n  conflict_y: {conflict[1]}\n")
     return name
+
+
+def _skip_first_dos03_draws(rng):
+    """The first DOS_03 cases drew 4 uniforms and a choice each from the suite's stream before
+    DOS_04's; DOS_03 now has a stream of its own, and this keeps DOS_04's cases as they were."""
+    for _ in range(25):
+        for _ in range(4):
+            rng.random()
+        rng.choice([0, 10, 20, 30])
 
 
 def dos04_runner_start(lanes, r, a, left, f_t, f_run, lat):
@@ -255,6 +397,11 @@ def main():
     rng = random.Random(2000)  # DOS's scenario seed
     names = []
     for make in (dos01, dos02, dos03, dos04):
+        if make is dos03:
+            dos03_rng = random.Random(2003)
+            names += [dos03(dos03_rng, i) for i in range(25)]
+            _skip_first_dos03_draws(rng)
+            continue
         names += [make(rng, i) for i in range(25)]
     with open(os.path.join(HERE, "dos100.yaml"), "w") as out:
         out.write("# Generated by generate_dos.py: DOS's four occlusion types x 25 cases on the built-in towns.\n")

@@ -19,6 +19,7 @@ parameters:
   truck_speed: {default: 2.0, unit: m/s}
   car_gap: {default: 15, unit: m}  # car behind the truck
   car_speed: {default: 7.0, unit: m/s}  # KeepVelocity once within 12 m of C
+  car_coast: {default: 25, unit: m}  # on at that speed after DOS's 20 m, then it leaves
 points:
   conflict: {at: [$conflict_x, $conflict_y]}
   truck_target: {at: [$target_x, $target_y]}
@@ -29,12 +30,20 @@ background:
   - change_opposite_behavior: {active: false}
 behaviour:
   parallel:
-    - traffic_lights: {ego: green, others: normal}
+    # DOS forces the ego's light green for the scenario's time; CARLA's light group gives green
+    # to one approach at a time, so the junction's other approaches stay red (with `normal`
+    # crossing traffic entered on its own green and stood in the ego's path).
+    - traffic_lights: {ego: green, others: red}
     - background: {handle_junction: {clear_junction: true, clear_ego_entry: true}}
-    - drive: {actor: truck, speed: $truck_speed, target: truck_target}
+    - drive: {actor: truck, speed: $truck_speed, target: truck_target, ignore_lights: true}
     - sequence:
         - wait: {time: 1.5}
         - sync_arrival: {actor: car, actor_target: conflict, ego_target: conflict, end_distance: 12}
         - keep_velocity: {actor: car, speed: $car_speed, distance: 20}
+        # DOS's car rolls on (throttle 0) after its 20 m until the scenario ends; it coasts on
+        # out of the junction here and leaves, rather than stopping dead 8 m past C, where
+        # background traffic queued behind it across the ego's turn.
+        - keep_velocity: {actor: car, speed: $car_speed, distance: $car_coast}
+        - remove: [car]
 end: {all: [{actor_done: truck}, {actor_done: car}]}
 timeout: 120

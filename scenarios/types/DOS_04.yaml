@@ -30,7 +30,10 @@ actors:
   - {name: runner, kind: vehicle, model: car, size: [4.2, 1.9], appear: trigger, spawn: {at: [$runner_x, $runner_y]}}
 behaviour:
   parallel:
-    - traffic_lights: {ego: green, others: normal}
+    # DOS forces the ego's light green; CARLA's light group keeps the other approaches red
+    # meanwhile (the runner runs that red). With `normal`, crossing background traffic entered
+    # on its own green and stood in the ego's path.
+    - traffic_lights: {ego: green, others: red}
     - background: {handle_junction: {clear_junction: true, clear_ego_entry: true}}
     - sequence: [{drive: {actor: truck1, speed: $truck_speed, distance: $truck_drive, ignore_lights: true}}, {stop: truck1}]
     - sequence: [{drive: {actor: truck2, speed: $truck_speed, distance: $truck_drive, ignore_lights: true}}, {stop: truck2}]

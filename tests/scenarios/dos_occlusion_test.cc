@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,12 +53,13 @@ TEST(LineOfSight, HidesWhatIsBehindAFootprint) {
 
 /// One tick of a case: the hidden actor's line of sight from the front camera.
 struct Sample {
-  double time{0.0};      ///< s since the trigger.
-  double ego_s{0.0};     ///< m along the route.
-  double fraction{0.0};  ///< of the hidden actor's facing outline the camera sees.
-  bool moving{false};    ///< the hidden actor has left its spawn point.
-  double lateral{0.0};   ///< hidden actor's centre, m left of the trigger's lane line.
-  double forward{0.0};   ///< hidden actor's centre, m ahead of the trigger.
+  double time{0.0};         ///< s since the trigger.
+  double ego_s{0.0};        ///< m along the route.
+  double fraction{0.0};     ///< of the hidden actor's facing outline the camera sees.
+  bool moving{false};       ///< the hidden actor has left its spawn point.
+  double lateral{0.0};      ///< hidden actor's centre, m left of the trigger's lane line.
+  double forward{0.0};      ///< hidden actor's centre, m ahead of the trigger.
+  double to_conflict{0.0};  ///< m from the hidden actor's centre to C (0 when there is none).
 };
 
 /// The actor each DOS type hides.
@@ -68,15 +70,19 @@ std::string HiddenActor(const std::string& type) {
   return "runner";
 }
 
+/// s after T a DOS_03 timeline lasts: its ego waits while the truck turns across its view.
+constexpr double kLeftTurnSeconds = 20.0;
+
 /// Drives the case's route at `speed` from the start (DOS_03: stopping 15 m short of the
-/// conflict point) until the hidden actor is removed, the scenario ends or `seconds` after T,
-/// sampling the line of sight every tick from CAM_FRONT's position (0.8 m ahead of the ego's
-/// centre) past every other scenario actor.
-std::vector<Sample> Timeline(const std::filesystem::path& file, double speed,
-                             double seconds = 12.0) {
+/// conflict point) until the hidden actor is removed, the scenario ends or 12 s after T
+/// (DOS_03: kLeftTurnSeconds), sampling the line of sight every tick from CAM_FRONT's position
+/// (0.8 m ahead of the ego's centre) past every other scenario actor.
+std::vector<Sample> Timeline(const std::filesystem::path& file, double speed) {
   ScenarioRun run(file);
   const std::string type = LoadScenario(file).type;
   const std::string hidden = HiddenActor(type);
+  const double seconds = type == "DOS_03" ? kLeftTurnSeconds : 12.0;
+  const std::optional<Pose2> conflict = run.episode().Point("conflict");
   for (int i = 0; i < 4000 && !run.episode().triggered(); ++i) run.Drive(speed, 0.05);
   std::vector<Sample> samples;
   if (!run.episode().triggered()) return samples;
@@ -95,12 +101,12 @@ std::vector<Sample> Timeline(const std::filesystem::path& file, double speed,
         sim::LineOfSightTo(eye, {target->pose, target->length, target->width}, occluders);
     const Vec2 local = trigger.ToLocal(target->pose.position);
     samples.push_back({tick * 0.05, run.s(), los.fraction,
-                       Distance(target->pose.position, spawn) > 0.05, local.y, local.x});
+                       Distance(target->pose.position, spawn) > 0.05, local.y, local.x,
+                       conflict ? Distance(target->pose.position, conflict->position) : 0.0});
     // DOS_03's ego waits to turn (the turning truck sweeps across its view then): it stops
     // 15 m short of the conflict point.
     const bool wait =
-        type == "DOS_03" &&
-        Distance(run.ego().pose.position, run.episode().Point("conflict")->position) < 15.0;
+        type == "DOS_03" && Distance(run.ego().pose.position, conflict->position) < 15.0;
     run.Drive(wait ? 0.0 : speed, 0.05);
   }
   return samples;
@@ -116,8 +122,10 @@ double TruckLaneLateral(const std::filesystem::path& file) {
 
 /// What is wrong with a case's occlusion at `speed`, empty when DOS's sequence holds:
 /// DOS_01 the walker seen at T, then hidden behind the trucks, then seen again as it steps out
-/// before it reaches the ego's lane; DOS_02 the walkers not seen at T; DOS_04 the runner not seen
-/// on any tick before it clears the truck lane, and seen after.
+/// before it reaches the ego's lane; DOS_02 the walkers not seen at T; DOS_03 the car hidden
+/// behind the turning truck for at least 1 s while it is still short of its final run to C,
+/// then seen again; DOS_04 the runner not seen on any tick before it clears the truck lane, and
+/// seen after.
 std::string OcclusionProblem(const std::filesystem::path& file, double speed) {
   const std::string type = LoadScenario(file).type;
   const std::vector<Sample> samples = Timeline(file, speed);
@@ -140,10 +148,29 @@ std::string OcclusionProblem(const std::filesystem::path& file, double speed) {
     return samples.front().fraction > 0.0 ? "walkers visible at T" + at : "";
   }
   if (type == "DOS_03") {
-    // Intermittent by design (the turning truck sweeps across the outer oncoming lane while
-    // the ego waits to turn); on the built-in towns' wide junctions it hardly hides the car at
-    // all (docs/dos.md), so DOS_03 is counted, not checked: see the test below.
-    return "";
+    // Intermittent by design: the car comes on behind the truck, which turns across the
+    // junction in front of the waiting ego, sweeping its shadow over the car's lane.
+    constexpr double kStretch = 1.0;    // s: the car hidden for a real stretch
+    constexpr double kFinalRun = 12.0;  // m from C where DOS's car switches to 7 m/s
+    double run = 0.0;
+    double longest = 0.0;
+    std::size_t end = 0;  // first sample after the longest stretch
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const bool hidden = samples[i].fraction == 0.0 && samples[i].to_conflict > kFinalRun;
+      run = hidden ? run + 0.05 : 0.0;
+      if (run > longest + 1e-9) {
+        longest = run;
+        end = i + 1;
+      }
+    }
+    if (longest < kStretch - 1e-9) {
+      return "car hidden by the truck for " + std::to_string(longest).substr(0, 4) +
+             " s at most while the ego waits to turn" + at;
+    }
+    for (std::size_t i = end; i < samples.size(); ++i) {
+      if (samples[i].fraction >= 0.5) return "";
+    }
+    return "car not seen again after the truck hid it" + at;
   }
   // DOS_04: cleared once no part of its footprint (2.1 m half length, crossing) is left of the
   // truck lane's left edge (1.3 m half width).
@@ -207,6 +234,22 @@ TEST(DosOcclusion, ABrokenCaseIsReported) {
   const auto far_runner = BrokenCopy("DOS_04_1", {{"runner_x:", "  runner_x: -35.0"}});
   const std::string runner_problem = OcclusionProblem(far_runner, 5.0);
   EXPECT_NE(runner_problem.find("runner visible"), std::string::npos) << runner_problem;
+
+  EXPECT_EQ(OcclusionProblem(kSuites / "dos100/DOS_03_1.yaml", 5.0), "");
+  // DOS_03 as the first generator wrote case 1: town08's 59 m junction, the truck 80 m ahead
+  // of T (out of DOS's 40-54.5 m): it turns long before the ego waits, the car is in view.
+  const auto far_truck =
+      BrokenCopy("DOS_03_1", {{"town:", "town: town08_dos_wide"},
+                              {"keypoints:", "keypoints: [[2.0, -61.38], [-69.5, 2.0]]"},
+                              {"trigger:", "trigger: {from: route, s: 16.4}"},
+                              {"truck_x:", "  truck_x: -2.0"},
+                              {"truck_y:", "  truck_y: 33.5"},
+                              {"target_x:", "  target_x: 41.18"},
+                              {"target_y:", "  target_y: -2.0"},
+                              {"conflict_x:", "  conflict_x: -6.0"},
+                              {"conflict_y:", "  conflict_y: -8.52"}});
+  const std::string car_problem = OcclusionProblem(far_truck, 5.0);
+  EXPECT_NE(car_problem.find("car hidden by the truck for"), std::string::npos) << car_problem;
 
   EXPECT_EQ(OcclusionProblem(kSuites / "dos100/DOS_01_1.yaml", 5.0), "");
   // DOS_01 with the trucks parked 40 m further on: nothing stands between ego and walker.
