@@ -2,13 +2,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shared by the route-import tests: the real route files of ../shared/data as suites on the
 // CARLA towns imported once into the build folder (<build>/carla_towns, from ../shared/data/xodr
-// on first use), and a 20-tick start of an episode with the expert.
+// on first use), and a 20-tick start of an episode with the expert. The shared-data path, the
+// temporary files and the skip come from the routes tests' helpers.
 #pragma once
 
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <string>
 
@@ -20,11 +18,11 @@
 #include "loopbench/runner/episode.h"
 #include "loopbench/scenarios/suite.h"
 
+#include "../routes/test_util.h"
+
 namespace loopbench::scenarios::testing {
 
-inline std::filesystem::path SharedData(const std::string& relative) {
-  return std::filesystem::path(LOOPBENCH_SHARED_DATA) / relative;
-}
+using routes::testing::SharedData;
 
 /// The imported towns, shared by every test of the build (imported on first use).
 inline std::filesystem::path CarlaTownsDir() {
@@ -33,15 +31,10 @@ inline std::filesystem::path CarlaTownsDir() {
 
 /// Writes a suite of route files (docs/real_data.md) and returns its path.
 inline std::filesystem::path WriteRouteSuite(const std::string& name, const std::string& body) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                       ("loopbench_route_import_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(folder);
-  const std::filesystem::path file = folder / (name + ".yaml");
-  std::ofstream(file) << "name: " << name << "\nseed: 2026\nbackground_vehicles: 10\ncarla_towns: "
-                      << CarlaTownsDir().string() << "\ncarla_xodr: " << SharedData("xodr").string()
-                      << "\n"
-                      << body;
-  return file;
+  return routes::testing::WriteTempFile(
+      name + ".yaml", "name: " + name + "\nseed: 2026\nbackground_vehicles: 10\ncarla_towns: " +
+                          CarlaTownsDir().string() +
+                          "\ncarla_xodr: " + SharedData("xodr").string() + "\n" + body);
 }
 
 inline std::filesystem::path Bench2DriveSuite(const std::string& xml = "bench2drive220.xml") {
@@ -82,11 +75,5 @@ inline std::string StartEpisode(const runner::PreparedEpisode& episode, int tick
 
 }  // namespace loopbench::scenarios::testing
 
-/// Skips the test when a file of the shared data folder is absent.
-#define LOOPBENCH_REQUIRE_SHARED(path)                                                       \
-  do {                                                                                       \
-    if (!std::filesystem::exists(path)) {                                                    \
-      GTEST_SKIP() << "shared data not found: " << (path).string()                           \
-                   << " (set LOOPBENCH_SHARED_DATA to the folder of third-party test data)"; \
-    }                                                                                        \
-  } while (false)
+/// Skips the test when a file of the shared data folder is absent (the routes tests' skip).
+#define LOOPBENCH_REQUIRE_SHARED(path) LOOPBENCH_REQUIRE_DATA(path)
