@@ -6,26 +6,25 @@
 #include <cmath>
 #include <numbers>
 
+#include "expert_gap.h"
 #include "expert_geometry.h"
 #include "expert_planner.h"
 
 namespace loopbench::agents {
 
 using expert::IndexAt;
-using expert::TravelTime;
 
 namespace {
 
-constexpr double kPredictionStep = 0.25;     // s between predicted poses
+constexpr double kPredictionStep = 0.1;      // s between predicted poses
 constexpr double kMovingSpeed = 0.5;         // m/s: slower actors are taken as standing
-constexpr double kEgoAcceleration = 1.5;     // m/s^2 assumed when timing the ego's arrival
 constexpr double kYieldBraking = 6.0;        // m/s^2: harder than this, the ego goes on
-constexpr double kLateralMargin = 0.4;       // m kept sideways from a predicted footprint
+constexpr double kLateralMargin = 0.3;       // m kept all round a predicted footprint
 constexpr double kStopBeforeConflict = 1.0;  // m between the ego's bumper and the conflict
-constexpr double kHysteresis = 0.4;          // s added to the margin for an actor yielded to
+constexpr double kHysteresis = 0.2;          // s less margin once the ego has gone
 constexpr double kPatience = 10.0;           // s standing before gaps are taken tighter
 constexpr double kMarginDecay = 0.05;        // s of margin dropped per s waited beyond that
-constexpr double kMinMargin = 0.4;           // s: the tightest gap margin ever accepted
+constexpr double kMinMargin = 0.3;           // s: the tightest gap margin ever accepted
 constexpr double kOcclusionRange = 40.0;     // m ahead where occluders and junctions count
 constexpr double kLargeLength = 5.0;         // m: vehicles this long block the view
 constexpr double kOcclusionBraking = 3.5;    // m/s^2 the speed cap plans to stop with
@@ -33,6 +32,10 @@ constexpr double kCreepSpeed = 3.0;          // m/s: the cap never goes below th
 constexpr double kOffLane = 1.5;             // m from the route lane: the ego is pulling out
 constexpr double kMergeLookBehind = 40.0;    // m behind the ego where closing cars count
 constexpr double kMergeTime = 4.0;           // s a closing car must be away to pull out before it
+constexpr double kCommitRange = 15.0;        // m ahead where a crossing makes the ego commit
+constexpr double kSpeedWindow = 30.0;        // m ahead whose curves and limits cap the speed (Step)
+constexpr double kChord = 6.0;               // m of route the curvature is measured over
+constexpr double kCurveLateralAcceleration = 2.5;  // m/s^2 in curves (Step's curve speed)
 constexpr double kMaxPredictedTurn = std::numbers::pi / 2.0;  // rad over the prediction
 
 }  // namespace
@@ -147,12 +150,6 @@ ExpertPlanner::Leader ExpertPlanner::StopSignLeader(const Observation& observati
 ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observation,
                                                     double desired_speed) {
   Leader leader;
-  std::vector<ActorId> yielding;
-  // Held up long at the same place: accept tighter (still collision-free) gaps, as a driver
-  // who would otherwise never get through does.
-  const double waited = standing_since_ >= 0.0 ? observation.time - standing_since_ : 0.0;
-  const double margin = std::max(
-      kMinMargin, params_.conflict_margin - std::max(waited - kPatience, 0.0) * kMarginDecay);
   if (observation.actors == nullptr) return leader;
   const DenseRoute& route = *observation.dense_route;
   const auto& points = route.points;
@@ -161,10 +158,50 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   const double s_ego = EgoArc(observation);
   const double ego_half_length = ego.length / 2.0;
   const double ego_half_width = ego.width / 2.0;
-  const size_t start = follower_.index();
+  // A commitment ends past the paths crossed, or when something else has stopped the ego.
+  const bool stopped = standing_since_ >= 0.0 && observation.time - standing_since_ > 0.5;
+  if (gap_.committed && (s_ego > gap_.until_arc || stopped)) gap_ = {};
+  // Held up long at the same place: accept tighter (still collision-free) gaps, as a driver
+  // who would otherwise never get through does.
+  const double waited = standing_since_ >= 0.0 ? observation.time - standing_since_ : 0.0;
+  double margin = std::max(
+      kMinMargin, params_.conflict_margin - std::max(waited - kPatience, 0.0) * kMarginDecay);
+  // Once gone, only a clearly worse conflict stops the ego (no go-stop-go flicker).
+  if (gap_.committed) margin = std::max(kMinMargin, margin - kHysteresis);
+  const size_t first = IndexAt(arc_, s_ego - 1.0);
   const size_t behind = IndexAt(arc_, s_ego - 30.0);
   const size_t end = IndexAt(arc_, s_ego + params_.conflict_lookahead) + 1;
+  // The speed the ego will want at each place ahead: the route's speed limits and curves
+  // (curvature over chords, as a polyline's kinks overstate it) within kSpeedWindow m, or
+  // whatever lower cap holds it now.
+  const size_t last = std::min(IndexAt(arc_, arc_[end - 1] + kSpeedWindow) + 1, points.size());
+  std::vector<double> point_speed(last - first, 0.0);
+  for (size_t i = first; i < last; ++i) {
+    size_t j = i;
+    while (j + 1 < points.size() && arc_[j] - arc_[i] < kChord) ++j;
+    const double span = arc_[j] - arc_[i];
+    const double curvature =
+        span > 1.0 ? std::abs(WrapAngle(points[j].pose.heading - points[i].pose.heading)) / span
+                   : 0.0;
+    point_speed[i - first] =
+        std::min(points[i].speed_limit,
+                 curvature > 1e-4 ? std::sqrt(kCurveLateralAcceleration / curvature) : 1e9);
+  }
+  const auto route_cap = [&](double s) {
+    double cap = 1e9;
+    for (size_t i = IndexAt(arc_, s); i < last && arc_[i] <= s + kSpeedWindow; ++i) {
+      if (i >= first) cap = std::min(cap, point_speed[i - first]);
+    }
+    return cap;
+  };
+  const double other_cap = desired_speed < route_cap(s_ego) - 0.1 ? desired_speed : 1e9;
+  const expert::GoProfile go =
+      expert::DriveOff(s_ego, speed, params_.conflict_horizon + 2.0,
+                       [&](double s) { return std::max(std::min(route_cap(s), other_cap), 1.0); });
   const int steps = static_cast<int>(std::ceil(params_.conflict_horizon / kPredictionStep));
+  bool any_crossing = false;  // some actor's path meets the ego's ahead
+  double zone_end = s_ego;    // m of arc where the last such meeting place ends
+  std::vector<expert::PathOccupancy> occupancies;
 
   for (const ActorView& actor : *observation.actors) {
     if (actor.kind == ActorKind::kStatic) continue;
@@ -192,11 +229,11 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     double v = track.speed;
     const double braking = std::min(track.acceleration, 0.0);
     double turned = 0.0;
-    const double along_reach = actor.length / 2.0 + ego_half_width + kLateralMargin;
-    const double side_reach = actor.width / 2.0 + ego_half_width + kLateralMargin;
-    double t_in = -1.0;
-    double t_out = -1.0;
+    // Coarse reach for a quick rejection before the exact box test.
+    const double reach = (actor.length + actor.width + ego.length + ego.width) / 2.0 + 1.0;
+    occupancies.clear();
     double s_min = 1e18;
+    double s_max = -1e18;
     for (int k = 0; k <= steps; ++k) {
       const double t = k * kPredictionStep;
       if (k > 0) {
@@ -210,49 +247,70 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
         x += std::cos(heading) * step;
         y += std::sin(heading) * step;
       }
-      const Vec2 forward{std::cos(heading), std::sin(heading)};
-      const Vec2 left{-forward.y, forward.x};
-      bool hit = false;
-      for (size_t i = start; i < end && i < points.size(); ++i) {
-        const Vec2 d = bypass_.Shifted(route, i) - Vec2{x, y};
-        if (std::abs(d.x) + std::abs(d.y) > along_reach + side_reach + 1.0) continue;
-        if (std::abs(Dot(d, forward)) < along_reach && std::abs(Dot(d, left)) < side_reach) {
-          hit = true;
-          s_min = std::min(s_min, arc_[i]);
+      const expert::Box body{{x, y},
+                             UnitVector(heading),
+                             actor.length / 2.0 + kLateralMargin,
+                             actor.width / 2.0 + kLateralMargin};
+      expert::PathOccupancy o{t, 1e18, -1e18};
+      for (size_t i = first; i < end && i < points.size(); ++i) {
+        const Vec2 p = bypass_.Shifted(route, i);
+        if (std::abs(p.x - x) + std::abs(p.y - y) > reach) continue;
+        const expert::Box ego_there{p, UnitVector(points[i].pose.heading), ego_half_length,
+                                    ego_half_width};
+        if (expert::Overlap(body, ego_there)) {
+          o.low = std::min(o.low, arc_[i]);
+          o.high = std::max(o.high, arc_[i]);
         }
       }
-      if (hit) {
-        if (t_in < 0.0) t_in = t;
-        t_out = t;
-      } else if (t_in >= 0.0) {
-        break;
+      if (o.high >= o.low) {
+        occupancies.push_back(o);
+        s_min = std::min(s_min, o.low);
+        s_max = std::max(s_max, o.high);
       }
       if (v <= 0.0) {
-        if (t_in >= 0.0) t_out = params_.conflict_horizon;  // stops in the ego's path
+        // Stops in (or short of) the ego's path: it stays there for the rest of the horizon.
+        for (double later = t + kPredictionStep;
+             later <= params_.conflict_horizon && o.high >= o.low; later += kPredictionStep) {
+          occupancies.push_back({later, o.low, o.high});
+        }
         break;
       }
     }
-    if (t_in < 0.0) continue;
-    const double d_front = s_min - s_ego - ego_half_length;
-    if (d_front <= 0.0) continue;  // the ego is in the conflict area already: clear it
-    const double d_clear = d_front + ego.length + 2.0 * ego_half_width;
-    const double top = std::max(desired_speed, 1.0);
-    const double t_ego_in = TravelTime(d_front, speed, kEgoAcceleration, top);
-    const double t_ego_out = TravelTime(d_clear, speed, kEgoAcceleration, top);
-    // Once giving way to an actor, keep doing so until it is clearly clear (no flicker).
-    const bool was_yielding =
-        std::find(yielding_.begin(), yielding_.end(), actor.id) != yielding_.end();
-    const double m = margin + (was_yielding ? kHysteresis : 0.0);
-    if (t_in - m > t_ego_out || t_out + m < t_ego_in) continue;
+    if (occupancies.empty()) continue;
+    if (s_max < s_ego) continue;  // only behind the ego: gone by
+    // A path met close ahead: how the ego drives off now matters.
+    if (s_min - s_ego < kCommitRange) {
+      any_crossing = true;
+      zone_end = std::max(zone_end, s_max);
+    }
+    const double t_conflict = expert::FirstConflict(occupancies, go, margin);
+    if (t_conflict < 0.0) continue;        // driving off now clears it with the margin
+    const double d_front = s_min - s_ego;  // m the ego can go before it touches the actor's path
+    if (d_front <= 0.0) {
+      // Part of the ego is in this actor's path already. Standing where the actor will not
+      // touch it, hold while it is about to pass; moving (or in its way), clear it.
+      const bool spot_hit = std::any_of(
+          occupancies.begin(), occupancies.end(),
+          [s_ego](const expert::PathOccupancy& o) { return o.low <= s_ego && s_ego <= o.high; });
+      if (speed < 0.5 && t_conflict < 2.0 && !spot_hit) leader = {0.0, 0.0};
+      continue;
+    }
     const double room = d_front - kStopBeforeConflict;
-    if (room < speed * speed / (2.0 * kYieldBraking) && t_in > t_ego_in) {
-      continue;  // too late to stop, and the ego gets there first: go on through
+    const double stopping = speed * speed / (2.0 * kYieldBraking);
+    const bool ego_first = go.At(occupancies.front().time) > s_min;
+    if (room < stopping && (gap_.committed || ego_first)) {
+      continue;  // too late to stop before it: go on through rather than stop in its path
     }
     const double gap = std::max(room, 0.0) + params_.min_gap;
-    yielding.push_back(actor.id);
     if (gap < leader.gap) leader = {gap, 0.0};
   }
-  yielding_ = std::move(yielding);
+  if (leader.gap < 1e8) {
+    gap_ = {};
+  } else if (any_crossing) {
+    // The gap is taken: drive off briskly until the ego is clear of the paths it crosses.
+    gap_.committed = true;
+    gap_.until_arc = std::max(gap_.until_arc, zone_end);
+  }
   return leader;
 }
 

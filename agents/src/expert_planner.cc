@@ -26,6 +26,7 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   passing_.clear();
   emergency_ = ActorId{};
   standing_since_ = -1.0;
+  gap_ = {};
 }
 
 VehicleControl ExpertPlanner::Step(const Observation& observation) {
@@ -83,7 +84,13 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   if (params_.yield_to_crossing && params_.react_to_actors) {
     nearer(ConflictLeader(observation, desired_speed));
   }
-  const double acceleration = IdmAcceleration(speed, desired_speed, leader);
+  double acceleration = IdmAcceleration(speed, desired_speed, leader);
+  // A gap taken across or into other traffic is driven through briskly (expert_junction.cc).
+  // Not when something ahead (a leader, a red light) already holds the ego back.
+  if (gap_.committed && acceleration > 0.0 && speed < desired_speed - 0.5 &&
+      acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1) {
+    acceleration = std::max(acceleration, expert::kGoAcceleration);
+  }
   VehicleControl control = AccelerationToControl(acceleration, speed);
   // Hold still firmly once stopped behind something, instead of creeping.
   if (speed < 0.3 && acceleration < 0.0) control.brake = 1.0;

@@ -8,6 +8,7 @@
 
 #include "loopbench/agents/planner.h"
 
+#include "expert_gap.h"
 #include "route_following.h"
 
 namespace loopbench::agents {
@@ -35,7 +36,7 @@ struct ExpertParams {
   // and the ego gives way where one would be in the ego's path when the ego is.
   bool yield_to_crossing{true};
   double conflict_horizon{6.0};     ///< s of prediction of other actors' paths.
-  double conflict_margin{1.2};      ///< s of time gap wanted before and after an actor.
+  double conflict_margin{0.6};      ///< s of time gap wanted before and after an actor.
   double conflict_lookahead{45.0};  ///< m of route ahead where conflicts are looked for.
   bool stop_at_stop_signs{true};
   double stop_sign_hold{0.3};     ///< s standing still at a stop sign before going on.
@@ -121,6 +122,7 @@ class ExpertPlanner final : public Planner {
   std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.
   std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
   double standing_since_{-1.0};          ///< s since the ego stands still; < 0 when moving.
+  expert::GapState gap_;                 ///< Gap acceptance (expert_junction.cc).
 };
 
 }  // namespace loopbench::agents

@@ -97,6 +97,11 @@ class SimWorld : public ScenarioWorld {
       const Vec2 centre = hook.points.contains("junction") ? hook.points.at("junction")
                                                            : world_.ego().pose.position;
       if (flag("clear_junction")) world_.ClearBackground(centre, kJunctionRadius);
+      // clear_ego_entry: the background cars ahead of the ego in its lane up to the junction
+      // (left there, they wait in the ego's way for the flow that never yields).
+      if (flag("clear_ego_entry")) {
+        world_.LeaveSpaceInFront(Distance(world_.ego().pose.position, centre));
+      }
       if (flag("stop_entries")) {
         world_.FreezeEntries(centre, 2 * kJunctionRadius, true);
         frozen_entries_.push_back(centre);

@@ -35,6 +35,11 @@ target_compile_definitions(agents_test PRIVATE ${LOOPBENCH_AGENT_TEST_DEFINITION
 add_dependencies(agents_test loopbench_test_plugin loopbench_test_plugin_old
   loopbench_test_plugin_noentry loopbench_example_plugin my_planner)
 
+# The expert's gap acceptance against synthetic flows, in closed loop.
+loopbench_add_test(agents_expert_junction_test SOURCES expert_junction_test.cc
+  DEPS loopbench::agents LABEL unit)
+target_include_directories(agents_expert_junction_test PRIVATE ${CMAKE_SOURCE_DIR}/agents/src)
+
 loopbench_add_test(agents_expert_bypass_test SOURCES expert_bypass_test.cc
   DEPS loopbench::agents LABEL unit)
 target_include_directories(agents_expert_bypass_test PRIVATE ${CMAKE_SOURCE_DIR}/agents/src)

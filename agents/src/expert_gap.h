@@ -1,0 +1,106 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "loopbench/common/vec2.h"
+
+/// Gap acceptance of the expert (expert_junction.cc): when another actor's predicted path
+/// meets the ego's, the ego goes only if, driving off briskly now, its whole length is out of
+/// every such meeting place a margin before the actor arrives and after it has left; once it
+/// has gone (committed) it keeps going and does not stop inside the meeting place.
+namespace loopbench::agents::expert {
+
+/// m/s^2 the ego drives off with once it has accepted a gap (the vehicle model reaches about
+/// 3.5 at full throttle from rest, less as it speeds up).
+inline constexpr double kGoAcceleration = 3.0;
+/// m/s^2 the acceptance assumes: a little less than commanded, for the throttle's fade.
+inline constexpr double kGoPlanAcceleration = 2.5;
+
+/// The state the gap acceptance keeps from tick to tick.
+struct GapState {
+  bool committed{false};  ///< A gap was accepted: drive off at kGoAcceleration.
+  double until_arc{0.0};  ///< m of route arc the ego's centre must pass to end it.
+};
+
+/// One predicted moment where an actor's footprint covers the ego's path.
+/// `low` and `high` are the route arcs (m) of the first and last place where the ego, its
+/// centre there, would overlap the actor.
+struct PathOccupancy {
+  double time{0.0};  ///< s from now.
+  double low{0.0};   ///< m of route arc.
+  double high{0.0};  ///< m of route arc.
+};
+
+inline constexpr double kGoProfileStep = 0.1;  ///< s between GoProfile entries.
+
+/// How far the ego's centre gets when it drives off now: arc (m) at kGoProfileStep s
+/// intervals, accelerating at kGoPlanAcceleration up to the speed it may have at each place.
+struct GoProfile {
+  std::vector<double> arc;  ///< m of route arc at i * kGoProfileStep s from now.
+  /// m of arc at `time` s from now (interpolated; clamped to the table's ends).
+  double At(double time) const {
+    if (arc.empty()) return 0.0;
+    const double k = std::max(time, 0.0) / kGoProfileStep;
+    const auto i = static_cast<size_t>(k);
+    if (i + 1 >= arc.size()) return arc.back();
+    return arc[i] + (k - static_cast<double>(i)) * (arc[i + 1] - arc[i]);
+  }
+};
+
+/// The ego's drive-off from arc `s_ego` m at `speed` m/s over `duration` s, its speed capped
+/// by `cap(s)` (m/s at route arc s): the speed the planner will want there.
+template <typename Cap>
+GoProfile DriveOff(double s_ego, double speed, double duration, const Cap& cap) {
+  GoProfile profile;
+  double s = s_ego;
+  double v = std::max(speed, 0.0);
+  for (double t = 0.0; t <= duration + 1e-9; t += kGoProfileStep) {
+    profile.arc.push_back(s);
+    const double v_next = std::min(v + kGoPlanAcceleration * kGoProfileStep, cap(s));
+    s += 0.5 * (v + v_next) * kGoProfileStep;
+    v = v_next;
+  }
+  return profile;
+}
+
+/// The first predicted time (s) at which the ego's centre, driving off as `go` says, is within
+/// `margin` s of an occupancy; negative when there is none.
+inline double FirstConflict(const std::vector<PathOccupancy>& occupancies, const GoProfile& go,
+                            double margin) {
+  for (const PathOccupancy& o : occupancies) {
+    // Where the ego's centre is over [time - margin, time + margin].
+    const double rear = go.At(o.time - margin);
+    const double front = go.At(o.time + margin);
+    if (rear <= o.high && front >= o.low) return o.time;
+  }
+  return -1.0;
+}
+
+/// A rectangle: centre, unit heading, half length (along the heading) and half width (m).
+struct Box {
+  Vec2 centre;
+  Vec2 forward{1.0, 0.0};
+  double half_length{0.0};
+  double half_width{0.0};
+};
+
+/// Whether two rectangles overlap (separating axes).
+inline bool Overlap(const Box& a, const Box& b) {
+  const Vec2 d = b.centre - a.centre;
+  const Vec2 a_left{-a.forward.y, a.forward.x};
+  const Vec2 b_left{-b.forward.y, b.forward.x};
+  for (const Vec2 axis : {a.forward, a_left, b.forward, b_left}) {
+    const double ra =
+        a.half_length * std::abs(Dot(a.forward, axis)) + a.half_width * std::abs(Dot(a_left, axis));
+    const double rb =
+        b.half_length * std::abs(Dot(b.forward, axis)) + b.half_width * std::abs(Dot(b_left, axis));
+    if (std::abs(Dot(d, axis)) > ra + rb) return false;
+  }
+  return true;
+}
+
+}  // namespace loopbench::agents::expert

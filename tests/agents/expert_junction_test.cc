@@ -1,0 +1,126 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// The expert's gap acceptance in closed loop on synthetic scenes: a straight route crossed at
+// right angles by a flow of cars that keep their speed and never yield (Bench2Drive's
+// ActorFlow). The ego is moved by a simple longitudinal model of its own here, so that what is
+// asserted is what happens on the road: whether the ego gets across and whether it touches a
+// car.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "expert_planner.h"
+
+namespace loopbench::agents {
+namespace {
+
+constexpr double kDt = 0.05;          // s per tick, as the runner's 20 Hz
+constexpr double kFlowX = 40.0;       // m: x of the flow lane's centre line
+constexpr double kCarLength = 4.5;    // m
+constexpr double kCarWidth = 1.9;     // m
+constexpr double kEgoStart = 20.0;    // m: x of the ego's centre at the start
+constexpr double kTopAccel = 3.5;     // m/s^2 at full throttle from rest
+constexpr double kFullBraking = 8.0;  // m/s^2 at full brake
+
+struct Outcome {
+  bool collided{false};
+  double crossed_at{-1.0};  ///< s when the ego's rear left the flow lane; < 0: never.
+  double max_front{0.0};    ///< m: the furthest x the ego's front bumper reached.
+};
+
+/// Runs the expert for `duration` s against a flow going +y along x = kFlowX at `flow_speed`
+/// m/s, the cars' centres `spacing` m apart, the first `first_ahead` s from the ego's path;
+/// the ego starts at x = `ego_start` m at `ego_speed` m/s.
+Outcome RunCrossing(double flow_speed, double spacing, double first_ahead, double duration,
+                    double ego_start = kEgoStart, double ego_speed = 0.0) {
+  DenseRoute route;
+  for (int i = 0; i <= 200; ++i) {
+    route.points.push_back(
+        {{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, 13.89});
+  }
+  std::vector<ActorView> actors;
+  std::vector<StopLine> stop_lines;
+  std::vector<SignalState> signals;
+  Observation observation;
+  observation.dense_route = &route;
+  observation.actors = &actors;
+  observation.stop_lines = &stop_lines;
+  observation.signals = &signals;
+
+  ExpertPlanner expert;
+  expert.Reset(0);
+  double ego_x = ego_start;
+  double ego_v = ego_speed;
+  Outcome outcome;
+  const double ego_half_length = observation.ego.length / 2.0;
+  const double ego_half_width = observation.ego.width / 2.0;
+  const double first_y = -first_ahead * flow_speed;
+  for (int tick = 0; tick * kDt < duration; ++tick) {
+    const double t = tick * kDt;
+    // The flow: every car that has entered the visible stretch y in [-120, 60].
+    actors.clear();
+    for (int k = 0; k < 1000; ++k) {
+      const double y = first_y - k * spacing + flow_speed * t;
+      if (y < -120.0) break;
+      if (y > 60.0) continue;
+      ActorView car;
+      car.id = ActorId{static_cast<std::uint32_t>(k + 1)};
+      car.pose = {{kFlowX, y}, std::numbers::pi / 2.0};
+      car.velocity = {0.0, flow_speed};
+      car.length = kCarLength;
+      car.width = kCarWidth;
+      actors.push_back(car);
+      const bool overlap_x = std::abs(ego_x - kFlowX) < ego_half_length + kCarWidth / 2.0;
+      const bool overlap_y = std::abs(y) < ego_half_width + kCarLength / 2.0;
+      if (overlap_x && overlap_y) outcome.collided = true;
+    }
+    observation.tick = tick;
+    observation.time = t;
+    observation.ego.pose = {{ego_x, 0.0}, 0.0};
+    observation.ego.velocity = {ego_v, 0.0};
+    const VehicleControl control = expert.Step(observation);
+    double a = control.throttle * kTopAccel * std::max(0.2, 1.0 - ego_v / 40.0) -
+               control.brake * kFullBraking;
+    if (ego_v > 0.0) a -= 0.15 + 0.0025 * ego_v * ego_v;
+    ego_v = std::max(ego_v + a * kDt, 0.0);
+    ego_x += ego_v * kDt;
+    outcome.max_front = std::max(outcome.max_front, ego_x + ego_half_length);
+    if (outcome.crossed_at < 0.0 && ego_x - ego_half_length > kFlowX + kCarWidth / 2.0) {
+      outcome.crossed_at = t;
+    }
+  }
+  return outcome;
+}
+
+// Cars 5 s apart at 10 m/s leave a 4.3 s hole: enough to cross from a standstill at the edge,
+// but not with the old rule's 1.2 s margins on either side and its slow drive-off.
+TEST(ExpertJunction, CrossesAFlowThroughASufficientGapWithoutTouchingACar) {
+  const Outcome outcome = RunCrossing(10.0, 50.0, 2.0, 30.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_GE(outcome.crossed_at, 0.0) << "never got across; front reached x = " << outcome.max_front;
+  EXPECT_LT(outcome.crossed_at, 20.0);
+}
+
+// Cars 2.4 s apart at 10 m/s: about 1.7 s free between two cars, less than the ego needs to
+// get its whole length across from a standstill. It must wait at the edge of the lane.
+TEST(ExpertJunction, WaitsAtTheEdgeWhenEveryGapIsTooShort) {
+  const Outcome outcome = RunCrossing(10.0, 24.0, 2.0, 40.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_LT(outcome.crossed_at, 0.0);
+  EXPECT_LT(outcome.max_front, kFlowX - kCarWidth / 2.0) << "entered the flow lane";
+  EXPECT_GT(outcome.max_front, kFlowX - kCarWidth / 2.0 - 6.0) << "did not move up to the lane";
+}
+
+// Driving up at speed with the cars timed so that it would meet one: it slows or stops
+// rather than going on, and never touches a car.
+TEST(ExpertJunction, DoesNotDriveIntoAFlowCarWhenArrivingAtSpeed) {
+  // At 10 m/s from x = 0 the ego would be at the flow lane in about 4 s, as the first car.
+  const Outcome outcome = RunCrossing(10.0, 24.0, 4.0, 20.0, 0.0, 10.0);
+  EXPECT_FALSE(outcome.collided);
+}
+
+}  // namespace
+}  // namespace loopbench::agents
