@@ -61,6 +61,13 @@ constexpr double kEntryProbability = 0.8;  // a source is active with this proba
 constexpr double kEntrySpawnGap = 15.0;    // m
 constexpr int kEntryMaxAlive = 6;          // cars per source
 constexpr int kJunctionMinIncoming = 3;    // edges in: a real junction, not a road joint
+// Bench2Drive's Traffic-Manager cars take a junction without lights first come, first served.
+// SUMO's cars on a minor approach wait for a gap in the priority flow, which the entry sources
+// (a car every 15 m for as long as the ego approaches) and the opposite-lane sources beyond
+// the junction never leave: a car that has stood at the end of an approach for this long
+// pauses the sources that feed the other approaches.
+constexpr double kEntryPatience = 4.0;   // s
+constexpr double kEntryStopZone = 12.0;  // m before the end of its lane
 
 constexpr double kFreeFar = 100.0;              // m; cars that left the ego's road go beyond it
 constexpr double kSpawnClearance = 5.0;         // m of free gap around a spawned car in its lane
@@ -463,6 +470,12 @@ void SumoTraffic::DensityOpposite() {
   const auto opposite = d.opposite.find(d.chain[j]);
   if (opposite == d.opposite.end()) return;
   const std::string& edge = opposite->second;
+  // Its cars enter the ego's junction: they wait while a car there is starved (kEntryPatience).
+  const auto end = d.junction_of.find(edge);
+  if (end != d.junction_of.end() && !d.junction.empty() && end->second == d.junction) {
+    const std::string starved = StarvedEntry();
+    if (!starved.empty() && starved != edge) return;
+  }
   const double along = s - d.chain_start[j];
   const int lanes = libsumo::Edge::getLaneNumber(edge);
   for (int lane = 0; lane < lanes; ++lane) {
@@ -527,10 +540,12 @@ void SumoTraffic::DensityJunction() {
     }
   }
   if (!spawning_) return;
+  const std::string starved = StarvedEntry();
   for (std::size_t k = 0; k < d.entries.size(); ++k) {
     EntrySource& source = d.entries[k];
     const std::string lane_id = LaneOf(source.edge, source.lane_index);
     if (!source.active || closed_lanes_.count(lane_id) != 0) continue;
+    if (!starved.empty() && source.edge != starved) continue;
     int alive = 0;
     for (const auto& [id, driven] : driven_) {
       alive += driven.role == Role::kJunction && driven.source == static_cast<int>(k) ? 1 : 0;
@@ -548,6 +563,37 @@ void SumoTraffic::DensityJunction() {
     driven_[id].source = static_cast<int>(k);
     source.last = id;
   }
+}
+
+std::string SumoTraffic::StarvedEntry() const {
+  const Density& d = density_;
+  if (d.junction.empty()) return {};
+  const auto incoming = d.incoming.find(d.junction);
+  if (incoming == d.incoming.end()) return {};
+  const auto waiting_at_entry = [&](const std::string& sumo_id, const std::string& lane,
+                                    double lane_pos) {
+    if (lane.empty() || IsInternal(lane)) return false;
+    const std::string edge = lane.substr(0, lane.rfind('_'));
+    if (std::find(incoming->second.begin(), incoming->second.end(), edge) ==
+        incoming->second.end()) {
+      return false;
+    }
+    if (libsumo::Lane::getLength(lane) - lane_pos > kEntryStopZone) return false;
+    if (libsumo::Vehicle::getWaitingTime(sumo_id) < kEntryPatience) return false;
+    // Waiting for a light is no starving: the light gives it its turn.
+    for (const libsumo::TraCINextTLSData& light : libsumo::Vehicle::getNextTLS(sumo_id)) {
+      if (light.dist < kEntryStopZone) return false;
+    }
+    return true;
+  };
+  for (const auto& [id, driven] : driven_) {
+    if (driven.kind != ActorKind::kVehicle || !driven.seen) continue;
+    if (waiting_at_entry(driven.sumo_id, driven.lane, driven.lane_pos)) {
+      return driven.lane.substr(0, driven.lane.rfind('_'));
+    }
+  }
+  if (waiting_at_entry(kEgoId, d.ego_lane, d.ego_lane_pos)) return d.ego_edge;
+  return {};
 }
 
 double SumoTraffic::EgoTargetSpeed() {
@@ -574,9 +620,13 @@ void SumoTraffic::DensitySpeeds() {
     double speed = -1.0;  // SUMO's own car following
     if (driven.role == Role::kRoad) {
       const double ds = driven.s - d.ego_s;
-      if (ds > r_max) {
+      // Approaching a junction BackgroundActivity hands the road's cars to its junction mode,
+      // which does not hold them for the ego: one held past the junction would fill its exit,
+      // so that the cars between it and the ego can never leave and the ego never comes.
+      const bool junction_mode = !d.junction.empty();
+      if (ds > r_max && !junction_mode) {
         speed = 0.0;  // wait for the ego
-      } else if (ds > r_min) {
+      } else if (ds > r_min && !junction_mode) {
         speed = target * (r_max - ds) / (r_max - r_min);
       } else if (ds > 0.0) {
         speed = target;

@@ -226,7 +226,7 @@ void SumoTraffic::RemoveMirrored(ActorId id) {
   const auto it = mirrored_.find(id);
   if (it == mirrored_.end()) return;
   try {
-    libsumo::Vehicle::remove(it->second.sumo_id);
+    if (it->second.in_sumo) libsumo::Vehicle::remove(it->second.sumo_id);
   } catch (const libsumo::TraCIException&) {
     // Already gone from SUMO (e.g. it left the network): nothing to undo.
   }
@@ -343,7 +343,35 @@ std::vector<std::string> SumoTraffic::EdgesAlong(const std::vector<Vec2>& points
   return edges;
 }
 
+bool SumoTraffic::InPassengerLane(const Pose2& pose) const {
+  try {
+    const libsumo::TraCIRoadPosition road =
+        libsumo::Simulation::convertRoad(pose.position.x, pose.position.y, false, "passenger");
+    const libsumo::TraCIPosition centre =
+        libsumo::Simulation::convert2D(road.edgeID, road.pos, road.laneIndex);
+    const double width =
+        libsumo::Lane::getWidth(road.edgeID + "_" + std::to_string(road.laneIndex));
+    return Distance(Vec2{centre.x, centre.y}, pose.position) <= width / 2.0;
+  } catch (const libsumo::TraCIException&) {
+    return false;  // no lane near
+  }
+}
+
 void SumoTraffic::PushMirrored(Mirrored& mirrored) {
+  if (&mirrored != &ego_) {
+    // moveToXY would put an actor beside the lanes into the nearest one, where traffic would
+    // queue behind a cyclist still waiting on the sidewalk (and the ego behind the queue).
+    const bool in_lane = InPassengerLane(mirrored.pose);
+    if (!in_lane && mirrored.in_sumo) {
+      libsumo::Vehicle::remove(mirrored.sumo_id);
+      mirrored.in_sumo = false;
+    }
+    if (!in_lane) return;
+    if (!mirrored.in_sumo) {
+      InsertMirrored(&mirrored);
+      mirrored.in_sumo = true;
+    }
+  }
   const Vec2 front = FrontOf(mirrored.pose, mirrored.length);
   if (mirrored.on_route) {
     libsumo::Vehicle::moveToXY(mirrored.sumo_id, "", -1, front.x, front.y,
@@ -401,7 +429,7 @@ void SumoTraffic::ReadActors() {
   // A mirrored vehicle SUMO let arrive (e.g. at a dead end) is put back for the next push.
   if (arrived.count(ego_.sumo_id) != 0) InsertMirrored(&ego_);
   for (auto& [id, mirrored] : mirrored_) {
-    if (arrived.count(mirrored.sumo_id) != 0) InsertMirrored(&mirrored);
+    if (mirrored.in_sumo && arrived.count(mirrored.sumo_id) != 0) InsertMirrored(&mirrored);
   }
 
   actors_.clear();

@@ -112,6 +112,9 @@ class SumoTraffic {
     double speed{0.0};
     std::vector<std::string> route_edges;  ///< The planned route's edges, when known.
     bool on_route{false};                  ///< Moved along route_edges (keepRoute=1).
+    /// In SUMO. A scripted actor standing beside the lanes (a walker or cyclist waiting on the
+    /// sidewalk) is taken out, so that SUMO does not map it into the nearest lane.
+    bool in_sumo{true};
   };
   struct Driven {
     std::string sumo_id;
@@ -173,6 +176,9 @@ class SumoTraffic {
   void SpawnBackground();
   std::vector<std::string> RandomRoute(const std::string& origin);
   void PushMirrored(Mirrored& mirrored);
+  /// Whether a mirrored actor at `pose` stands in a lane passenger cars use: its centre
+  /// within half the nearest one's width of its centre line.
+  bool InPassengerLane(const Pose2& pose) const;
   void ReadActors();
   void RemoveFromClosedLanes();
   std::vector<std::string> EdgesAlong(const std::vector<Vec2>& points) const;
@@ -193,6 +199,9 @@ class SumoTraffic {
   ActorId SpawnDensityCar(const std::string& edge, int lane_index, double pos, Role role,
                           std::vector<std::string> route);
   double EgoTargetSpeed();
+  /// The approach edge of the ego's junction where a car (or the ego) has stood at the end
+  /// for kEntryPatience without a light to wait for, else empty.
+  std::string StarvedEntry() const;
   void StartPedestrians();
   void StepPedestrians();
 
