@@ -136,7 +136,9 @@ double MillisecondsPer(int runs, auto&& work) {
 }
 
 // One six-view frame set. Counters: the floor (median process CPU time of 15 bare clears with
-// read-back just before the timed loop) and the ratio to it of the median of 9 frame sets.
+// read-back just before the timed loop) and the ratio to it of the median of 9 frame sets; the
+// bound of one shaded layer (15 clears, each followed by one flat quad over every viewport, and
+// read-back) and its own ratio to the floor, which no frame that shows every pixel can beat.
 void SixViews(benchmark::State& state, bool extras, bool night = false, bool culling = true) {
   render::CameraRenderer& renderer = Renderer(culling);
   const std::vector<CameraSpec> rig =
@@ -150,6 +152,8 @@ void SixViews(benchmark::State& state, bool extras, bool night = false, bool cul
   std::vector<CameraImage> cleared;
   renderer.RenderClearOnly(rig, cleared);
   const double floor_ms = MillisecondsPer(15, [&] { renderer.RenderClearOnly(rig, cleared); });
+  renderer.RenderFlatLayer(rig, cleared);
+  const double layer_ms = MillisecondsPer(15, [&] { renderer.RenderFlatLayer(rig, cleared); });
   const double frame_ms = MillisecondsPer(9, [&] { renderer.Render(snapshot, rig, images); });
   for (auto _ : state) {
     renderer.Render(snapshot, rig, images);
@@ -157,6 +161,8 @@ void SixViews(benchmark::State& state, bool extras, bool night = false, bool cul
   }
   state.counters["floor_ms"] = floor_ms;
   state.counters["ratio_to_floor"] = frame_ms / floor_ms;
+  state.counters["one_layer_ms"] = layer_ms;
+  state.counters["one_layer_ratio"] = layer_ms / floor_ms;
   state.counters["triangles"] = static_cast<double>(renderer.drawn_triangle_count());
 }
 
@@ -201,6 +207,24 @@ void BM_SixViewsClearFloor(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SixViewsClearFloor)
+    ->Args({1600, 900})
+    ->Args({800, 450})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The bound of one shaded layer on its own: clear, one flat quad per viewport, read-back.
+void BM_SixViewsFlatLayer(benchmark::State& state) {
+  render::CameraRenderer& renderer = Renderer();
+  const std::vector<CameraSpec> rig =
+      Rig(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), false);
+  std::vector<CameraImage> images;
+  renderer.RenderFlatLayer(rig, images);
+  for (auto _ : state) {
+    renderer.RenderFlatLayer(rig, images);
+    benchmark::DoNotOptimize(images.data());
+  }
+}
+BENCHMARK(BM_SixViewsFlatLayer)
     ->Args({1600, 900})
     ->Args({800, 450})
     ->MeasureProcessCPUTime()

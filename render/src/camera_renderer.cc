@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "loopbench/common/error.h"
 
+#include "camera_view.h"
 #include "gl_headers.h"
 #include "gl_program.h"
 #include "scene_geometry.h"
@@ -20,103 +20,12 @@
 namespace loopbench::render {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kNear = 0.25;   // m; cameras sit on the roof, nothing nearer matters.
-constexpr double kFar = 1000.0;  // m; CARLA's depth camera saturates at 1000 m too.
+using detail::CameraView;
+using detail::InView;
+using detail::kNearPlane;
+using detail::Mat4;
 
-using Mat4 = std::array<double, 16>;  // row-major
-
-Mat4 Multiply(const Mat4& a, const Mat4& b) {
-  Mat4 m{};
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      double sum = 0.0;
-      for (int k = 0; k < 4; ++k)
-        sum += a[static_cast<std::size_t>(r * 4 + k)] * b[static_cast<std::size_t>(k * 4 + c)];
-      m[static_cast<std::size_t>(r * 4 + c)] = sum;
-    }
-  }
-  return m;
-}
-
-// Where one camera is and what it sees, in the world frame.
-struct View {
-  Point3 eye;
-  Mat4 view_projection{};
-  std::array<std::array<double, 4>, 6> planes{};  // a x + b y + c z + d >= 0 inside
-};
-
-View MakeView(const EgoState& ego, const CameraSpec& camera) {
-  const double yaw = ego.pose.heading - camera.yaw * kDegree;  // CARLA yaw turns clockwise
-  const double pitch = camera.pitch * kDegree;
-  const double roll = camera.roll * kDegree;
-  const Vec2 at = ego.pose.ToWorld({camera.x, -camera.y});
-  const Point3 forward{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
-                       std::sin(pitch)};
-  const Point3 right0{std::sin(yaw), -std::cos(yaw), 0.0};
-  const Point3 up0{right0.y * forward.z - right0.z * forward.y,
-                   right0.z * forward.x - right0.x * forward.z,
-                   right0.x * forward.y - right0.y * forward.x};
-  const double cr = std::cos(roll), sr = std::sin(roll);
-  const Point3 right{cr * right0.x + sr * up0.x, cr * right0.y + sr * up0.y,
-                     cr * right0.z + sr * up0.z};
-  const Point3 up{cr * up0.x - sr * right0.x, cr * up0.y - sr * right0.y,
-                  cr * up0.z - sr * right0.z};
-  View view;
-  view.eye = {at.x, at.y, camera.z};
-  const Point3& e = view.eye;
-  auto dot = [](Point3 a, Point3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
-  const Mat4 look{
-      right.x,    right.y,    right.z,    -dot(right, e),  up.x, up.y, up.z, -dot(up, e),
-      -forward.x, -forward.y, -forward.z, dot(forward, e), 0.0,  0.0,  0.0,  1.0};
-  const double focal = camera.width / (2.0 * std::tan(0.5 * camera.fov * kDegree));
-  // Rows are flipped (-2f/H) so that GL's first row, the one glReadPixels returns first, is
-  // the image's top row, as CARLA's buffers are.
-  const Mat4 projection{2.0 * focal / camera.width,
-                        0.0,
-                        0.0,
-                        0.0,
-                        0.0,
-                        -2.0 * focal / camera.height,
-                        0.0,
-                        0.0,
-                        0.0,
-                        0.0,
-                        -(kFar + kNear) / (kFar - kNear),
-                        -2.0 * kFar * kNear / (kFar - kNear),
-                        0.0,
-                        0.0,
-                        -1.0,
-                        0.0};
-  view.view_projection = Multiply(projection, look);
-  const Mat4& m = view.view_projection;
-  for (int i = 0; i < 3; ++i) {
-    for (int sign = 0; sign < 2; ++sign) {
-      auto& plane = view.planes[static_cast<std::size_t>(2 * i + sign)];
-      for (int c = 0; c < 4; ++c) {
-        const double row_w = m[static_cast<std::size_t>(12 + c)];
-        const double row_i = m[static_cast<std::size_t>(4 * i + c)];
-        plane[static_cast<std::size_t>(c)] = sign == 0 ? row_w + row_i : row_w - row_i;
-      }
-    }
-  }
-  return view;
-}
-
-bool Visible(const View& view, const detail::Bounds& b, double max_distance) {
-  if (b.empty()) return false;
-  for (const auto& plane : view.planes) {
-    const double x = plane[0] >= 0.0 ? b.max[0] : b.min[0];
-    const double y = plane[1] >= 0.0 ? b.max[1] : b.min[1];
-    const double z = plane[2] >= 0.0 ? b.max[2] : b.min[2];
-    if (plane[0] * x + plane[1] * y + plane[2] * z + plane[3] < 0.0) return false;
-  }
-  const double dx = std::max({b.min[0] - view.eye.x, 0.0, view.eye.x - b.max[0]});
-  const double dy = std::max({b.min[1] - view.eye.y, 0.0, view.eye.y - b.max[1]});
-  return dx * dx + dy * dy <= max_distance * max_distance;
-}
-
-double CentreDistance2(const View& view, const detail::Bounds& b) {
+double CentreDistance2(const CameraView& view, const detail::Bounds& b) {
   const double dx = 0.5 * (b.min[0] + b.max[0]) - view.eye.x;
   const double dy = 0.5 * (b.min[1] + b.max[1]) - view.eye.y;
   return dx * dx + dy * dy;
@@ -133,7 +42,7 @@ class OcclusionMap {
   static constexpr int kRows = 54;
   static constexpr double kOccluderRange = 160.0;  // m; farther buildings hide little.
 
-  void Build(const View& view, const std::vector<detail::Occluder>& occluders) {
+  void Build(const CameraView& view, const std::vector<detail::Occluder>& occluders) {
     depth_.fill(std::numeric_limits<float>::infinity());
     any_ = false;
     const double range2 = kOccluderRange * kOccluderRange;
@@ -162,7 +71,7 @@ class OcclusionMap {
         bool in_front = true;
         float far = 0.0f;
         for (const Clip& c : q) {
-          in_front = in_front && c.w > kNear;
+          in_front = in_front && c.w > kNearPlane;
           far = std::max(far, static_cast<float>(c.w));
         }
         if (!in_front) continue;
@@ -173,14 +82,14 @@ class OcclusionMap {
   }
 
   // True when every cell the box's projection touches is covered by a nearer face.
-  bool Hidden(const View& view, const detail::Bounds& b) const {
+  bool Hidden(const CameraView& view, const detail::Bounds& b) const {
     if (!any_) return false;
     double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, near = 1e30;
     for (int k = 0; k < 8; ++k) {
       const Clip c =
           Project(view, (k & 1) != 0 ? b.max[0] : b.min[0], (k & 2) != 0 ? b.max[1] : b.min[1],
                   (k & 4) != 0 ? b.max[2] : b.min[2]);
-      if (c.w <= kNear) return false;
+      if (c.w <= kNearPlane) return false;
       x0 = std::min(x0, c.x);
       x1 = std::max(x1, c.x);
       y0 = std::min(y0, c.y);
@@ -207,12 +116,12 @@ class OcclusionMap {
   struct Clip {
     double x, y, w;  // normalised device x, y; w = depth along the camera axis (m)
   };
-  static Clip Project(const View& view, double x, double y, double z) {
+  static Clip Project(const CameraView& view, double x, double y, double z) {
     const Mat4& m = view.view_projection;
     const double cx = m[0] * x + m[1] * y + m[2] * z + m[3];
     const double cy = m[4] * x + m[5] * y + m[6] * z + m[7];
     const double cw = m[12] * x + m[13] * y + m[14] * z + m[15];
-    if (cw <= kNear) return {0.0, 0.0, cw};
+    if (cw <= kNearPlane) return {0.0, 0.0, cw};
     return {cx / cw, cy / cw, cw};
   }
   static double ToColumn(double x) { return 0.5 * (x + 1.0) * kColumns; }
@@ -258,7 +167,10 @@ class OcclusionMap {
   bool any_{false};
 };
 
-constexpr const char* kVertexShader = R"(#version 330 core
+// Both shaders are compiled twice: with WITH_SEMANTIC 1 for cameras that ask for semantics
+// (the id in alpha), with 0 for colour-only ones, whose fragments then carry one varying less
+// (10 % of a frame at 800x450: llvmpipe pays per pixel for every varying).
+constexpr const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_colour;
@@ -274,13 +186,17 @@ uniform float u_fog_density;
 uniform float u_night;
 uniform float u_wetness;
 out vec3 v_colour;
+#if WITH_SEMANTIC
 flat out float v_semantic;
+#endif
 void main() {
   vec4 clip = u_view_projection * vec4(a_position, 1.0);
   float shading = a_colour.a;
   if (shading > 0.9) clip.z = clip.w;  // the sky sits on the far plane
   gl_Position = clip;
+#if WITH_SEMANTIC
   v_semantic = a_semantic;
+#endif
   vec3 albedo = a_colour.rgb;
   if (shading > 0.9) { v_colour = albedo; return; }
   vec3 to_eye = u_eye - a_position;
@@ -308,36 +224,26 @@ void main() {
 }
 )";
 
-constexpr const char* kFragmentShader = R"(#version 330 core
+constexpr const char* kFragmentShader = R"(
 in vec3 v_colour;
+#if WITH_SEMANTIC
 flat in float v_semantic;
-uniform int u_semantic;
+#endif
 out vec4 frag;
 // Written as B, G, R into the RGBA8 buffer, so that reading it back as GL_RGBA (Mesa's memcpy
 // path) gives CARLA's BGRA bytes. Alpha carries the semantic id when semantics are asked for
 // (split off after read-back: no second pass), else 1.
 void main() {
-  frag = vec4(v_colour.bgr, u_semantic != 0 ? v_semantic / 255.0 : 1.0);
+#if WITH_SEMANTIC
+  frag = vec4(v_colour.bgr, v_semantic / 255.0);
+#else
+  frag = vec4(v_colour.bgr, 1.0);
+#endif
 }
 )";
 
 [[noreturn]] void GlFailure(const std::string& what) {
   throw std::runtime_error("camera renderer (OSMesa/llvmpipe): " + what);
-}
-
-void SetUpAttributes() {
-  const auto stride = static_cast<GLsizei>(sizeof(detail::Vertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(0));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(detail::Vertex, nx)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
-                        reinterpret_cast<const void*>(offsetof(detail::Vertex, r)));
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(detail::Vertex, semantic)));
 }
 
 }  // namespace
@@ -347,9 +253,17 @@ struct CameraRenderer::Impl {
   std::vector<CameraSpec> rig;
   OSMesaContext context{nullptr};
   std::vector<std::uint8_t> default_buffer = std::vector<std::uint8_t>(4 * 16 * 16);
-  GLuint program{0};
-  GLuint static_vao{0}, static_vbo{0};
-  GLuint dynamic_vao{0}, dynamic_vbo{0};
+  struct Uniforms {
+    GLint view_projection, eye, sun_direction, sun_colour, ambient, fog_colour, sky_reflection,
+        fog_density, night, wetness;
+  };
+  struct Program {
+    GLuint id{0};
+    Uniforms u{};
+  };
+  Program colour_program, semantic_program;
+  detail::VertexBuffer static_buffer, dynamic_buffer;
+  detail::VertexBuffer flat_buffer;  ///< RenderFlatLayer's quad, made on first use.
   // One framebuffer per image size in use: a viewport that fills its framebuffer is cleared by
   // llvmpipe's fast tile clear, a smaller one by drawing a quad.
   struct Target {
@@ -360,6 +274,7 @@ struct CameraRenderer::Impl {
   detail::StaticScene scene;
   detail::DynamicScene dynamic;
   std::vector<detail::Vertex> sky;
+  std::vector<detail::DrawRange> sky_patches;  ///< Of `sky`: each dome quad, then the sun.
   std::vector<float> depth_scratch;
   OcclusionMap occlusion;
   std::size_t drawn_vertices{0};  ///< by the last Render
@@ -368,10 +283,6 @@ struct CameraRenderer::Impl {
   std::span<const std::span<std::byte>> colour_targets;
   std::vector<GLint> firsts;
   std::vector<GLsizei> counts;
-  struct Uniforms {
-    GLint view_projection, eye, sun_direction, sun_colour, ambient, fog_colour, sky_reflection,
-        fog_density, night, wetness, semantic;
-  } u{};
 
   void MakeCurrent() {
     if (OSMesaGetCurrentContext() == context) return;
@@ -406,39 +317,40 @@ struct CameraRenderer::Impl {
     targets.push_back(target);
   }
 
+  // Sets the weather's light on both programs (once per frame).
   void SetLighting(const detail::Lighting& light) {
-    glUniform3fv(u.sun_direction, 1, light.sun_direction.data());
-    glUniform3fv(u.sun_colour, 1, light.sun_colour.data());
-    glUniform3fv(u.ambient, 1, light.ambient.data());
-    glUniform3fv(u.fog_colour, 1, light.fog_colour.data());
-    glUniform3fv(u.sky_reflection, 1, light.sky_reflection.data());
-    glUniform1f(u.fog_density, light.fog_density);
-    glUniform1f(u.night, light.night);
-    glUniform1f(u.wetness, light.wetness);
+    for (const Program* program : {&colour_program, &semantic_program}) {
+      const Uniforms& u = program->u;
+      glUseProgram(program->id);
+      glUniform3fv(u.sun_direction, 1, light.sun_direction.data());
+      glUniform3fv(u.sun_colour, 1, light.sun_colour.data());
+      glUniform3fv(u.ambient, 1, light.ambient.data());
+      glUniform3fv(u.fog_colour, 1, light.fog_colour.data());
+      glUniform3fv(u.sky_reflection, 1, light.sky_reflection.data());
+      glUniform1f(u.fog_density, light.fog_density);
+      glUniform1f(u.night, light.night);
+      glUniform1f(u.wetness, light.wetness);
+    }
   }
 
-  void SetView(const View& view) {
-    // GL wants column-major: the transpose of our row-major matrix.
-    float m[16];
-    for (int r = 0; r < 4; ++r) {
-      for (int c = 0; c < 4; ++c) {
-        m[c * 4 + r] =
-            static_cast<float>(view.view_projection[static_cast<std::size_t>(r * 4 + c)]);
-      }
-    }
-    glUniformMatrix4fv(u.view_projection, 1, GL_FALSE, m);
-    glUniform3f(u.eye, static_cast<float>(view.eye.x), static_cast<float>(view.eye.y),
+  // Uses the program for the camera and sets its view.
+  void SetView(const CameraView& view, bool semantic) {
+    const Program& program = semantic ? semantic_program : colour_program;
+    glUseProgram(program.id);
+    glUniformMatrix4fv(program.u.view_projection, 1, GL_FALSE,
+                       detail::ColumnMajor(view.view_projection).data());
+    glUniform3f(program.u.eye, static_cast<float>(view.eye.x), static_cast<float>(view.eye.y),
                 static_cast<float>(view.eye.z));
   }
 
   // Draws the visible objects and tiles, nearest first so that the depth test rejects most
   // hidden fragments before shading.
   // Visible ranges, nearest first, drawn with one call.
-  void DrawRanges(const View& view, const std::vector<detail::DrawRange>& ranges,
+  void DrawRanges(const CameraView& view, const std::vector<detail::DrawRange>& ranges,
                   double max_distance, const OcclusionMap* hidden = nullptr) {
     visible.clear();
     for (const detail::DrawRange& range : ranges) {
-      if (Visible(view, range.bounds, max_distance) &&
+      if (InView(view, range.bounds, max_distance) &&
           (hidden == nullptr || !hidden->Hidden(view, range.bounds))) {
         visible.emplace_back(CentreDistance2(view, range.bounds), &range);
       }
@@ -457,9 +369,37 @@ struct CameraRenderer::Impl {
                       static_cast<GLsizei>(firsts.size()));
   }
 
+  // The sky's patches (quads of the dome, then the sun) that the camera sees and that nearer
+  // building walls do not wholly hide, in buffer order, contiguous ones in one run. The sky
+  // sits behind everything, so a hidden patch would only cost depth-rejected fragments,
+  // which llvmpipe pays for almost as much as for drawn ones.
+  void DrawSky(const CameraView& view, std::size_t sky_first, const OcclusionMap* hidden) {
+    firsts.clear();
+    counts.clear();
+    constexpr double kAnywhere = 1e9;  // m; the dome is beyond max_view_distance
+    for (const detail::DrawRange& patch : sky_patches) {
+      if (!InView(view, patch.bounds, kAnywhere) ||
+          (hidden != nullptr && hidden->Hidden(view, patch.bounds))) {
+        continue;
+      }
+      const auto first = static_cast<GLint>(sky_first + patch.first);
+      if (!firsts.empty() && static_cast<std::size_t>(firsts.back() + counts.back()) ==
+                                 static_cast<std::size_t>(first)) {
+        counts.back() += static_cast<GLsizei>(patch.count);
+      } else {
+        firsts.push_back(first);
+        counts.push_back(static_cast<GLsizei>(patch.count));
+      }
+      drawn_vertices += patch.count;
+    }
+    if (firsts.empty()) return;
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(),
+                      static_cast<GLsizei>(firsts.size()));
+  }
+
   // Draws the visible objects and tiles, nearest first so that the depth test rejects most
   // hidden fragments before shading.
-  void DrawScene(const View& view, std::size_t sky_first, bool with_sky, bool lights) {
+  void DrawScene(const CameraView& view, std::size_t sky_first, bool with_sky, bool lights) {
     glEnable(GL_CULL_FACE);  // every scene triangle is wound to face out (OrientTriangles)
     // Tiles and objects that the buildings nearer to the camera hide are not drawn at all:
     // llvmpipe pays for every triangle and for depth-rejected fragments too.
@@ -468,9 +408,9 @@ struct CameraRenderer::Impl {
       occlusion.Build(view, scene.occluders);
       hidden = &occlusion;
     }
-    glBindVertexArray(dynamic_vao);
+    glBindVertexArray(dynamic_buffer.vao);
     DrawRanges(view, dynamic.objects, options.max_view_distance, hidden);
-    glBindVertexArray(static_vao);
+    glBindVertexArray(static_buffer.vao);
     DrawRanges(view, scene.detail_tiles, options.detail_distance, hidden);
     DrawRanges(view, scene.tiles, options.max_view_distance, hidden);
     if (lights) {
@@ -480,7 +420,7 @@ struct CameraRenderer::Impl {
       glDepthMask(GL_FALSE);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
       DrawRanges(view, scene.light_tiles, options.detail_distance, hidden);
-      glBindVertexArray(dynamic_vao);
+      glBindVertexArray(dynamic_buffer.vao);
       DrawRanges(view, dynamic.lights, options.detail_distance);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       glDepthMask(GL_TRUE);
@@ -488,9 +428,9 @@ struct CameraRenderer::Impl {
     }
     glDisable(GL_CULL_FACE);
     if (with_sky) {
-      glBindVertexArray(dynamic_vao);
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(sky_first), static_cast<GLsizei>(sky.size()));
-      drawn_vertices += sky.size() + dynamic.rain.count;
+      glBindVertexArray(dynamic_buffer.vao);
+      DrawSky(view, sky_first, hidden);
+      drawn_vertices += dynamic.rain.count;
       if (dynamic.rain.count > 0) {
         // Rain writes neither depth nor the semantic id in alpha.
         glDepthMask(GL_FALSE);
@@ -501,6 +441,20 @@ struct CameraRenderer::Impl {
         glDepthMask(GL_TRUE);
       }
     }
+  }
+
+  // True when the ground and the sky dome between them cover every pixel of the camera, so that
+  // its colour need not be cleared (llvmpipe's tile clears are a tenth of a frame): the dome,
+  // centred on the ego, reaches 3 degrees below the horizon; the ground must then reach 19
+  // camera heights in every direction (25 are asked for) and be drawn that far.
+  bool EveryPixelDrawn(const CameraSpec& camera, const CameraView& view) const {
+    const double height = camera.z;
+    const double reach = 25.0 * height;
+    const detail::Bounds& g = scene.ground;
+    return !g.empty() && height >= 0.5 && reach <= options.max_view_distance &&
+           std::hypot(camera.x, camera.y) < 10.0 && view.eye.x - reach >= g.min[0] &&
+           view.eye.x + reach <= g.max[0] && view.eye.y - reach >= g.min[1] &&
+           view.eye.y + reach <= g.max[1];
   }
 
   // Names the image and sizes its buffers for `camera` (kept when they already fit).
@@ -544,34 +498,26 @@ CameraRenderer::CameraRenderer(const routes::RoadNetwork& network,
         "images can be rendered (is Mesa's libosmesa6 with llvmpipe installed?)");
   }
   m.MakeCurrent();
-  m.program = detail::BuildProgram(kVertexShader, kFragmentShader, "camera renderer");
-  m.u = {glGetUniformLocation(m.program, "u_view_projection"),
-         glGetUniformLocation(m.program, "u_eye"),
-         glGetUniformLocation(m.program, "u_sun_direction"),
-         glGetUniformLocation(m.program, "u_sun_colour"),
-         glGetUniformLocation(m.program, "u_ambient"),
-         glGetUniformLocation(m.program, "u_fog_colour"),
-         glGetUniformLocation(m.program, "u_sky_reflection"),
-         glGetUniformLocation(m.program, "u_fog_density"),
-         glGetUniformLocation(m.program, "u_night"),
-         glGetUniformLocation(m.program, "u_wetness"),
-         glGetUniformLocation(m.program, "u_semantic")};
+  auto build = [](bool semantic) -> Impl::Program {
+    const std::string prefix =
+        std::string("#version 330 core\n#define WITH_SEMANTIC ") + (semantic ? "1" : "0") + "\n";
+    Impl::Program program;
+    program.id = detail::BuildProgram((prefix + kVertexShader).c_str(),
+                                      (prefix + kFragmentShader).c_str(), "camera renderer");
+    auto at = [&](const char* name) { return glGetUniformLocation(program.id, name); };
+    program.u = {at("u_view_projection"), at("u_eye"),         at("u_sun_direction"),
+                 at("u_sun_colour"),      at("u_ambient"),     at("u_fog_colour"),
+                 at("u_sky_reflection"),  at("u_fog_density"), at("u_night"),
+                 at("u_wetness")};
+    return program;
+  };
+  m.colour_program = build(false);
+  m.semantic_program = build(true);
 
   m.scene = detail::BuildStaticScene(network, options.seed);
-  glGenVertexArrays(1, &m.static_vao);
-  glGenBuffers(1, &m.static_vbo);
-  glBindVertexArray(m.static_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.static_vbo);
-  glBufferData(GL_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(m.scene.vertices.size() * sizeof(detail::Vertex)),
-               m.scene.vertices.data(), GL_STATIC_DRAW);
-  SetUpAttributes();
-  glGenVertexArrays(1, &m.dynamic_vao);
-  glGenBuffers(1, &m.dynamic_vbo);
-  glBindVertexArray(m.dynamic_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
-  SetUpAttributes();
-  glBindVertexArray(0);
+  m.static_buffer = detail::MakeVertexBuffer(detail::VertexAttributes::kAll);
+  detail::Upload(m.static_buffer, m.scene.vertices, GL_STATIC_DRAW);
+  m.dynamic_buffer = detail::MakeVertexBuffer(detail::VertexAttributes::kAll);
   if (glGetError() != GL_NO_ERROR) GlFailure("setting up the vertex buffers failed");
 }
 
@@ -613,15 +559,22 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
   m.sky.clear();
   detail::BuildSky(snapshot.weather,
                    {snapshot.ego.pose.position.x, snapshot.ego.pose.position.y, 0.0}, m.sky);
+  // Each quad of the dome its own patch, the sun's triangles after them one more.
+  m.sky_patches.clear();
+  for (std::size_t first = 0; first < m.sky.size();) {
+    const std::size_t count = first < detail::kSkyDomeVertices ? 6 : m.sky.size() - first;
+    detail::DrawRange patch{first, count, {}};
+    for (std::size_t i = first; i < first + count; ++i) {
+      patch.bounds.Add(m.sky[i].x, m.sky[i].y, m.sky[i].z);
+    }
+    m.sky_patches.push_back(patch);
+    first += count;
+  }
   const std::size_t sky_first = m.dynamic.vertices.size();
   m.dynamic.vertices.insert(m.dynamic.vertices.end(), m.sky.begin(), m.sky.end());
-  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
-  glBufferData(GL_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(m.dynamic.vertices.size() * sizeof(detail::Vertex)),
-               m.dynamic.vertices.data(), GL_STREAM_DRAW);
+  detail::Upload(m.dynamic_buffer, m.dynamic.vertices, GL_STREAM_DRAW);
 
   const detail::Lighting light = detail::LightingFor(snapshot.weather);
-  glUseProgram(m.program);
   m.SetLighting(light);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -636,16 +589,16 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
     const CameraSpec& camera = rig[c];
     CameraImage& image = images[c];
     m.Start(camera, image);
-    const View view = MakeView(snapshot.ego, camera);
+    const CameraView view = detail::MakeCameraView(snapshot.ego, camera);
     m.BindTarget(camera.width, camera.height);
     glViewport(0, 0, camera.width, camera.height);
     glScissor(0, 0, camera.width, camera.height);
-    m.SetView(view);
-    glUniform1i(m.u.semantic, camera.semantic ? 1 : 0);
+    m.SetView(view, camera.semantic);
     const float sky_id = static_cast<float>(SemanticClass::kSky) / 255.0f;
     glClearColor(light.fog_colour[2], light.fog_colour[1], light.fog_colour[0],
                  camera.semantic ? sky_id : 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(m.EveryPixelDrawn(camera, view) ? GL_DEPTH_BUFFER_BIT
+                                            : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     m.DrawScene(view, sky_first, true, light.night > 0.3f);
     std::uint8_t* bgra = m.ReadColour(image, c);
     const std::size_t pixels =
@@ -663,9 +616,7 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
                    m.depth_scratch.data());
       image.depth.resize(pixels);
       for (std::size_t i = 0; i < pixels; ++i) {
-        const double ndc = 2.0 * m.depth_scratch[i] - 1.0;
-        const double z = 2.0 * kFar * kNear / (kFar + kNear - ndc * (kFar - kNear));
-        image.depth[i] = static_cast<float>(std::min(z, kFar));
+        image.depth[i] = static_cast<float>(detail::DepthFromBuffer(m.depth_scratch[i]));
       }
     }
   }
@@ -713,6 +664,50 @@ void CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig,
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     m.ReadColour(images[c], c);
   }
+}
+
+void CameraRenderer::RenderFlatLayer(const std::vector<CameraSpec>& rig,
+                                     std::vector<CameraImage>& images) {
+  CheckRig(rig, impl_->options);
+  Impl& m = *impl_;
+  m.MakeCurrent();
+  if (m.flat_buffer.vao == 0) {
+    // Two triangles over the whole of clip space, in the sky's shading (own colour, at the far
+    // plane, where the cleared depth lets them pass the GL_LEQUAL test).
+    std::vector<detail::Vertex> quad;
+    const float corners[6][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, -1}, {1, 1}, {-1, 1}};
+    for (const auto& c : corners) {
+      quad.push_back({c[0], c[1], 0.0f, 0.0f, 0.0f, 1.0f, 120, 140, 160,
+                      static_cast<std::uint8_t>(detail::Shading::kSky),
+                      static_cast<std::uint8_t>(SemanticClass::kSky), 0, 0, 0});
+    }
+    m.flat_buffer = detail::MakeVertexBuffer(detail::VertexAttributes::kAll);
+    detail::Upload(m.flat_buffer, quad, GL_STATIC_DRAW);
+  }
+  const std::array<float, 16> identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  glUseProgram(m.colour_program.id);
+  glUniformMatrix4fv(m.colour_program.u.view_projection, 1, GL_FALSE, identity.data());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glEnable(GL_SCISSOR_TEST);
+  glBindVertexArray(m.flat_buffer.vao);
+  images.resize(rig.size());
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    const CameraSpec& camera = rig[c];
+    m.Start(camera, images[c]);
+    m.BindTarget(camera.width, camera.height);
+    glViewport(0, 0, camera.width, camera.height);
+    glScissor(0, 0, camera.width, camera.height);
+    glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    m.ReadColour(images[c], c);
+  }
+  glBindVertexArray(0);
+  if (glGetError() != GL_NO_ERROR) GlFailure("a GL call failed while drawing the flat layer");
 }
 
 std::size_t CameraRenderer::static_triangle_count() const {

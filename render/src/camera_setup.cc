@@ -253,7 +253,8 @@ Lighting LightingFor(const WeatherParameters& weather) {
 
 void BuildSky(const WeatherParameters& weather, Point3 centre, std::vector<Vertex>& out) {
   const SkyColours sky = SkyFor(weather);
-  constexpr int kSegments = 24;
+  const std::size_t start = out.size();
+  constexpr int kSegments = 48;
   constexpr double kRadius = 800.0;
   // From just below the horizon up: lower down the ground hides the dome everywhere, and what
   // it would not hide shows the clear colour (the fog colour), so its pixels are not spent.
@@ -290,6 +291,7 @@ void BuildSky(const WeatherParameters& weather, Point3 centre, std::vector<Verte
       vertex(a0, e1, c1);
     }
   }
+  LOOPBENCH_DEMAND(out.size() - start == kSkyDomeVertices);
   if (sky.sun_visible) {
     const double sun_elevation = std::max(weather.sun_altitude_angle, 1.5);
     const double sun_azimuth = weather.sun_azimuth_angle;

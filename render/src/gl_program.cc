@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "gl_program.h"
 
+#include <cstddef>
 #include <stdexcept>
 
 namespace loopbench::render::detail {
@@ -60,6 +61,36 @@ GLuint BuildProgram(const char* vertex_source, const char* fragment_source,
   glDeleteShader(vertex);
   glDeleteShader(fragment);
   return program;
+}
+
+VertexBuffer MakeVertexBuffer(VertexAttributes attributes) {
+  VertexBuffer buffer;
+  glGenVertexArrays(1, &buffer.vao);
+  glGenBuffers(1, &buffer.vbo);
+  glBindVertexArray(buffer.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer.vbo);
+  const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(0));
+  if (attributes == VertexAttributes::kAll) {
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, nx)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, r)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, semantic)));
+  }
+  glBindVertexArray(0);
+  return buffer;
+}
+
+void Upload(const VertexBuffer& buffer, const std::vector<Vertex>& vertices, GLenum usage) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+               vertices.data(), usage);
 }
 
 }  // namespace loopbench::render::detail

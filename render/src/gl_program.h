@@ -4,8 +4,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gl_headers.h"
+#include "scene_geometry.h"
 
 namespace loopbench::render::detail {
 
@@ -17,5 +19,21 @@ OSMesaContext CreateCoreContext(GLenum format);
 /// Compiles and links a vertex and a fragment shader into a program (in the current context).
 /// @throws std::runtime_error "<who> (OSMesa/llvmpipe): ..." with the compiler's log.
 GLuint BuildProgram(const char* vertex_source, const char* fragment_source, const std::string& who);
+
+/// Which attributes of detail::Vertex a program reads: location 0 position, and with kAll also
+/// 1 normal, 2 colour (normalised bytes, shading in alpha), 3 semantic id (byte as float).
+enum class VertexAttributes { kPositions, kAll };
+
+/// A vertex array object with one buffer of detail::Vertex bound to it.
+struct VertexBuffer {
+  GLuint vao{0};
+  GLuint vbo{0};
+};
+
+/// Makes a vertex array and buffer reading `attributes` (in the current context).
+VertexBuffer MakeVertexBuffer(VertexAttributes attributes);
+
+/// Replaces the buffer's contents (GL_STATIC_DRAW for the town, GL_STREAM_DRAW per frame).
+void Upload(const VertexBuffer& buffer, const std::vector<Vertex>& vertices, GLenum usage);
 
 }  // namespace loopbench::render::detail

@@ -15,7 +15,7 @@ namespace loopbench::render::detail {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTileSize = 40.0;       // m, the static scene's culling unit.
+constexpr double kTileSize = 20.0;       // m, the static scene's culling unit.
 constexpr double kMaxSegment = 16.0;     // m, long edges are split (culling, per-vertex fog).
 constexpr double kGroundMargin = 250.0;  // m of terrain around the network.
 constexpr double kGroundZ = -0.10;       // m, below the road so far depth cannot fight.
@@ -549,6 +549,9 @@ class StaticBuilder {
       for (double y = y0; y < max_y + kGroundMargin; y += kTileSize) {
         mesh.Quad({x, y, kGroundZ}, {x + kTileSize, y, kGroundZ},
                   {x + kTileSize, y + kTileSize, kGroundZ}, {x, y + kTileSize, kGroundZ});
+        ground_.Add(static_cast<float>(x), static_cast<float>(y), static_cast<float>(kGroundZ));
+        ground_.Add(static_cast<float>(x + kTileSize), static_cast<float>(y + kTileSize),
+                    static_cast<float>(kGroundZ));
       }
     }
   }
@@ -577,6 +580,7 @@ class StaticBuilder {
     }
     StaticScene scene;
     scene.occluders = occluders_;
+    scene.ground = ground_;
     long current_x = 0, current_y = 0;
     bool open = false;
     for (const auto& [key, vertices] : buckets) {
@@ -614,6 +618,7 @@ class StaticBuilder {
   MeshBuilder layers_[kLayerCount];
   std::vector<Footprint> buildings_;
   std::vector<Occluder> occluders_;
+  Bounds ground_;
 };
 
 // ---- Per-frame objects ----

@@ -108,6 +108,7 @@ struct StaticScene {
   std::vector<DrawRange> tiles;
   std::vector<DrawRange> detail_tiles;  ///< Windows and lamps: drawn only near the camera.
   std::vector<DrawRange> light_tiles;   ///< Street lamps' pools (kLightPool), night only.
+  Bounds ground;                        ///< Where the terrain is (empty when there is none).
 };
 StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed);
 
@@ -121,7 +122,9 @@ struct DynamicScene {
 };
 void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out);
 
-/// Sky dome and sun around `centre`, coloured for the weather.
+/// Sky dome and sun around `centre`, coloured for the weather: first the dome, kSkyDomeVertices
+/// vertices, quads of 6 (7 rings of 48), then the sun's triangles if it shows.
+inline constexpr std::size_t kSkyDomeVertices = 7 * 48 * 6;
 void BuildSky(const WeatherParameters& weather, Point3 centre, std::vector<Vertex>& out);
 
 /// Light and fog of a weather, as the shader uses them (colours 0..1).

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "loopbench/common/error.h"
 
+#include "camera_view.h"
 #include "gl_headers.h"
 #include "gl_program.h"
 #include "scene_geometry.h"
@@ -18,78 +18,8 @@
 namespace loopbench::render {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-// The cameras' clip planes (camera_renderer.cc), so both renderers rasterise alike.
-constexpr double kNear = 0.25;
-constexpr double kFar = 1000.0;
-
-using Mat4 = std::array<double, 16>;  // row-major
-
-struct View {
-  Point3 eye;
-  Mat4 view_projection{};
-  std::array<std::array<double, 4>, 6> planes{};  // a x + b y + c z + d >= 0 inside
-};
-
-// The camera's view as CameraRenderer builds it (CARLA's vehicle frame, yaw clockwise).
-View MakeView(const EgoState& ego, const CameraSpec& camera) {
-  const double yaw = ego.pose.heading - camera.yaw * kDegree;
-  const double pitch = camera.pitch * kDegree;
-  const double roll = camera.roll * kDegree;
-  const Vec2 at = ego.pose.ToWorld({camera.x, -camera.y});
-  const Point3 f{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
-  const Point3 r0{std::sin(yaw), -std::cos(yaw), 0.0};
-  const Point3 u0{r0.y * f.z - r0.z * f.y, r0.z * f.x - r0.x * f.z, r0.x * f.y - r0.y * f.x};
-  const double cr = std::cos(roll), sr = std::sin(roll);
-  const Point3 r{cr * r0.x + sr * u0.x, cr * r0.y + sr * u0.y, cr * r0.z + sr * u0.z};
-  const Point3 u{cr * u0.x - sr * r0.x, cr * u0.y - sr * r0.y, cr * u0.z - sr * r0.z};
-  View view;
-  view.eye = {at.x, at.y, camera.z};
-  const Point3& e = view.eye;
-  auto dot = [](Point3 a, Point3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
-  const Mat4 look{r.x,  r.y,  r.z,  -dot(r, e), u.x, u.y, u.z, -dot(u, e),
-                  -f.x, -f.y, -f.z, dot(f, e),  0.0, 0.0, 0.0, 1.0};
-  const double focal = camera.width / (2.0 * std::tan(0.5 * camera.fov * kDegree));
-  Mat4 projection{};
-  projection[0] = 2.0 * focal / camera.width;
-  projection[5] = -2.0 * focal / camera.height;  // top image row first, as the cameras
-  projection[10] = -(kFar + kNear) / (kFar - kNear);
-  projection[11] = -2.0 * kFar * kNear / (kFar - kNear);
-  projection[14] = -1.0;
-  for (int row = 0; row < 4; ++row) {
-    for (int col = 0; col < 4; ++col) {
-      double sum = 0.0;
-      for (int k = 0; k < 4; ++k) {
-        sum += projection[static_cast<std::size_t>(row * 4 + k)] *
-               look[static_cast<std::size_t>(k * 4 + col)];
-      }
-      view.view_projection[static_cast<std::size_t>(row * 4 + col)] = sum;
-    }
-  }
-  const Mat4& m = view.view_projection;
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t sign = 0; sign < 2; ++sign) {
-      auto& plane = view.planes[2 * i + sign];
-      for (std::size_t c = 0; c < 4; ++c) {
-        plane[c] = sign == 0 ? m[12 + c] + m[4 * i + c] : m[12 + c] - m[4 * i + c];
-      }
-    }
-  }
-  return view;
-}
-
-bool InView(const View& view, const detail::Bounds& b, double max_distance) {
-  if (b.empty()) return false;
-  for (const auto& plane : view.planes) {
-    const double x = plane[0] >= 0.0 ? b.max[0] : b.min[0];
-    const double y = plane[1] >= 0.0 ? b.max[1] : b.min[1];
-    const double z = plane[2] >= 0.0 ? b.max[2] : b.min[2];
-    if (plane[0] * x + plane[1] * y + plane[2] * z + plane[3] < 0.0) return false;
-  }
-  const double dx = std::max({b.min[0] - view.eye.x, 0.0, view.eye.x - b.max[0]});
-  const double dy = std::max({b.min[1] - view.eye.y, 0.0, view.eye.y - b.max[1]});
-  return dx * dx + dy * dy <= max_distance * max_distance;
-}
+using detail::CameraView;
+using detail::InView;
 
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
@@ -108,12 +38,6 @@ void main() { frag = vec4(u_id / 255.0, 0.0, 1.0); }
   throw std::runtime_error("visibility renderer (OSMesa/llvmpipe): " + what);
 }
 
-void SetUpPositions() {
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(sizeof(detail::Vertex)),
-                        reinterpret_cast<const void*>(0));
-}
-
 }  // namespace
 
 struct VisibilityRenderer::Impl {
@@ -122,7 +46,7 @@ struct VisibilityRenderer::Impl {
   std::vector<std::uint8_t> default_buffer = std::vector<std::uint8_t>(4 * 16 * 16);
   GLuint program{0};
   GLint u_view_projection{-1}, u_id{-1};
-  GLuint static_vao{0}, static_vbo{0}, dynamic_vao{0}, dynamic_vbo{0};
+  detail::VertexBuffer static_buffer, dynamic_buffer;
   GLuint framebuffer{0}, colour_buffer{0}, depth_buffer{0};
   int fb_width{0}, fb_height{0};
   detail::StaticScene scene;
@@ -162,7 +86,7 @@ struct VisibilityRenderer::Impl {
     glUniform2f(u_id, static_cast<float>(id & 0xffu), static_cast<float>((id >> 8) & 0xffu));
   }
 
-  void DrawRanges(const View& view, const std::vector<detail::DrawRange>& ranges,
+  void DrawRanges(const CameraView& view, const std::vector<detail::DrawRange>& ranges,
                   double max_distance) {
     firsts.clear();
     counts.clear();
@@ -210,20 +134,9 @@ VisibilityRenderer::VisibilityRenderer(const routes::RoadNetwork& network,
   m.u_id = glGetUniformLocation(m.program, "u_id");
 
   m.scene = detail::BuildStaticScene(network, options.seed);
-  glGenVertexArrays(1, &m.static_vao);
-  glGenBuffers(1, &m.static_vbo);
-  glBindVertexArray(m.static_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.static_vbo);
-  glBufferData(GL_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(m.scene.vertices.size() * sizeof(detail::Vertex)),
-               m.scene.vertices.data(), GL_STATIC_DRAW);
-  SetUpPositions();
-  glGenVertexArrays(1, &m.dynamic_vao);
-  glGenBuffers(1, &m.dynamic_vbo);
-  glBindVertexArray(m.dynamic_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
-  SetUpPositions();
-  glBindVertexArray(0);
+  m.static_buffer = detail::MakeVertexBuffer(detail::VertexAttributes::kPositions);
+  detail::Upload(m.static_buffer, m.scene.vertices, GL_STATIC_DRAW);
+  m.dynamic_buffer = detail::MakeVertexBuffer(detail::VertexAttributes::kPositions);
   if (glGetError() != GL_NO_ERROR) GlFailure("setting up the vertex buffers failed");
 }
 
@@ -260,9 +173,7 @@ std::vector<CameraVisibility> VisibilityRenderer::Measure(const SceneSnapshot& s
   for (detail::DrawRange& range : m.others.objects) range.first += others_first;
   std::vector<detail::Vertex> all = m.actors.vertices;
   all.insert(all.end(), m.others.vertices.begin(), m.others.vertices.end());
-  glBindBuffer(GL_ARRAY_BUFFER, m.dynamic_vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(detail::Vertex)),
-               all.data(), GL_STREAM_DRAW);
+  detail::Upload(m.dynamic_buffer, all, GL_STREAM_DRAW);
 
   // slot k (1-based) is targets' k-th id found in the snapshot.
   std::vector<std::size_t> slot_actor;  // snapshot index per slot - 1
@@ -295,15 +206,9 @@ std::vector<CameraVisibility> VisibilityRenderer::Measure(const SceneSnapshot& s
     CameraVisibility& out = result[c];
     out.camera = camera.id;
     out.actors.resize(slot_actor.size());
-    const View view = MakeView(snapshot.ego, camera);
-    float matrix[16];
-    for (int r = 0; r < 4; ++r) {
-      for (int col = 0; col < 4; ++col) {
-        matrix[col * 4 + r] =
-            static_cast<float>(view.view_projection[static_cast<std::size_t>(r * 4 + col)]);
-      }
-    }
-    glUniformMatrix4fv(m.u_view_projection, 1, GL_FALSE, matrix);
+    const CameraView view = detail::MakeCameraView(snapshot.ego, camera);
+    glUniformMatrix4fv(m.u_view_projection, 1, GL_FALSE,
+                       detail::ColumnMajor(view.view_projection).data());
     glViewport(0, 0, camera.width, camera.height);
     glScissor(0, 0, camera.width, camera.height);
 
@@ -320,10 +225,10 @@ std::vector<CameraVisibility> VisibilityRenderer::Measure(const SceneSnapshot& s
     // Everything: the town, props, lights and actors in the background id, targets in theirs.
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     m.SetId(0);
-    glBindVertexArray(m.static_vao);
+    glBindVertexArray(m.static_buffer.vao);
     m.DrawRanges(view, m.scene.tiles, m.options.max_view_distance);
     m.DrawRanges(view, m.scene.detail_tiles, m.options.detail_distance);
-    glBindVertexArray(m.dynamic_vao);
+    glBindVertexArray(m.dynamic_buffer.vao);
     m.DrawRanges(view, m.others.objects, m.options.max_view_distance);
     for (std::size_t i = 0; i < snapshot.actors.size(); ++i) {
       const auto slot = std::find(slot_actor.begin(), slot_actor.end(), i);

@@ -159,6 +159,12 @@ class CameraRenderer {
   /// As above, reusing the buffers of `images`.
   void RenderClearOnly(const std::vector<CameraSpec>& rig, std::vector<CameraImage>& images);
 
+  /// The bound of one shaded layer, for speed comparisons: as RenderClearOnly, then one flat
+  /// quad over each whole viewport (two triangles) drawn with Render's shader program, depth
+  /// test and depth writes, and read back as Render does: what llvmpipe costs when every pixel
+  /// is shaded exactly once.
+  void RenderFlatLayer(const std::vector<CameraSpec>& rig, std::vector<CameraImage>& images);
+
   /// Triangles in the static scene's vertex buffers.
   std::size_t static_triangle_count() const;
 
