@@ -61,11 +61,13 @@ VehicleControl Drive(const EgoState& ego) {
   return control;
 }
 
-void RunWorld(benchmark::State& state, bool scenario, bool drive) {
+/// Steps a World on the route (restarted at its end or after 100 s), with the scenario's
+/// controllers when `scenario`, driven or held by the brake.
+void RunTicks(benchmark::State& state, const sim::WorldParams& params, bool scenario, bool drive) {
   std::unique_ptr<sim::World> world;
   auto restart = [&] {
     world.reset();
-    world = std::make_unique<sim::World>(RouteParams());
+    world = std::make_unique<sim::World>(params);
     if (scenario) AddScenario(world.get());
   };
   restart();
@@ -85,6 +87,10 @@ void RunWorld(benchmark::State& state, bool scenario, bool drive) {
                              static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
 }
 
+void RunWorld(benchmark::State& state, bool scenario, bool drive) {
+  RunTicks(state, RouteParams(), scenario, drive);
+}
+
 /// The whole World::Step: ego model, controllers, SUMO with 30 vehicles, contacts.
 void BM_SimTick(benchmark::State& state) { RunWorld(state, true, true); }
 BENCHMARK(BM_SimTick)->Unit(benchmark::kMicrosecond);
@@ -98,20 +104,21 @@ struct Snapshot {
   EgoState ego;
   std::vector<ActorView> actors;
 };
+/// The ego and the actors at tick 300 of a World on the route with the scenario, driven.
+Snapshot RecordAtTick300(const sim::WorldParams& params) {
+  sim::World world(params);
+  AddScenario(&world);
+  for (int tick = 0; tick < 300; ++tick) world.Step(Drive(world.ego()));
+  return Snapshot{world.ego(), world.actors()};
+}
 const Snapshot& Recorded() {
-  static const Snapshot snapshot = [] {
-    sim::World world(RouteParams());
-    AddScenario(&world);
-    for (int tick = 0; tick < 300; ++tick) world.Step(Drive(world.ego()));
-    return Snapshot{world.ego(), world.actors()};
-  }();
+  static const Snapshot snapshot = RecordAtTick300(RouteParams());
   return snapshot;
 }
 
-/// One ContactDetector::Update (Box2D) with the ego and the recorded actors, moving the actors
-/// a little every tick as the world does.
-void BM_SimContacts(benchmark::State& state) {
-  const Snapshot& snapshot = Recorded();
+/// One ContactDetector::Update (Box2D) per iteration with the ego and the recorded actors,
+/// moving the actors a little every tick as the world does.
+void RunContacts(benchmark::State& state, const Snapshot& snapshot) {
   sim::ContactDetector detector(snapshot.ego.pose.position);
   std::vector<sim::Footprint> footprints;
   for (const ActorView& actor : snapshot.actors) {
@@ -131,6 +138,9 @@ void BM_SimContacts(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["actors"] = static_cast<double>(footprints.size());
 }
+
+/// Box2D contacts over the recorded actors of the default-background route.
+void BM_SimContacts(benchmark::State& state) { RunContacts(state, Recorded()); }
 BENCHMARK(BM_SimContacts)->Unit(benchmark::kMicrosecond);
 
 /// A ControllerContext over the recorded snapshot plus the actors the controller spawns.
@@ -210,26 +220,7 @@ sim::WorldParams Bench2DriveParams(int pedestrians) {
 }
 
 void RunBench2Drive(benchmark::State& state, bool scenario, int pedestrians) {
-  std::unique_ptr<sim::World> world;
-  auto restart = [&] {
-    world.reset();
-    world = std::make_unique<sim::World>(Bench2DriveParams(pedestrians));
-    if (scenario) AddScenario(world.get());
-  };
-  restart();
-  std::size_t actors = 0;
-  for (auto _ : state) {
-    world->Step(Drive(world->ego()));
-    actors += world->actors().size();
-    if (world->ego().pose.position.y > kEndY || world->tick() >= 2000) {
-      state.PauseTiming();
-      restart();
-      state.ResumeTiming();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["actors"] = static_cast<double>(actors) /
-                             static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+  RunTicks(state, Bench2DriveParams(pedestrians), scenario, true);
 }
 
 /// The whole World::Step with the kBench2Drive background and the scenario's flow and walker.
@@ -277,30 +268,8 @@ BENCHMARK(BM_SimSumoBench2Drive)->Unit(benchmark::kMicrosecond);
 
 /// Box2D contacts over the actors of the kBench2Drive route at tick 300 (with the scenario).
 void BM_SimContactsBench2Drive(benchmark::State& state) {
-  static const Snapshot snapshot = [] {
-    sim::World world(Bench2DriveParams(0));
-    AddScenario(&world);
-    for (int tick = 0; tick < 300; ++tick) world.Step(Drive(world.ego()));
-    return Snapshot{world.ego(), world.actors()};
-  }();
-  sim::ContactDetector detector(snapshot.ego.pose.position);
-  std::vector<sim::Footprint> footprints;
-  for (const ActorView& actor : snapshot.actors) {
-    footprints.push_back(
-        sim::Footprint{actor.id, actor.kind, actor.pose, actor.length, actor.width});
-  }
-  const sim::Footprint ego{ActorId{}, ActorKind::kVehicle, snapshot.ego.pose, snapshot.ego.length,
-                           snapshot.ego.width};
-  std::int64_t tick = 0;
-  for (auto _ : state) {
-    const double shift = 0.01 * static_cast<double>(tick++ % 100);
-    for (std::size_t i = 0; i < footprints.size(); ++i) {
-      footprints[i].pose.position = snapshot.actors[i].pose.position + Vec2{0.0, shift};
-    }
-    benchmark::DoNotOptimize(detector.Update(ego, footprints));
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["actors"] = static_cast<double>(footprints.size());
+  static const Snapshot snapshot = RecordAtTick300(Bench2DriveParams(0));
+  RunContacts(state, snapshot);
 }
 BENCHMARK(BM_SimContactsBench2Drive)->Unit(benchmark::kMicrosecond);
 

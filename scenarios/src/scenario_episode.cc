@@ -1,8 +1,10 @@
 // SPDX-FileCopyrightText: 2026 The loopbench authors
 // SPDX-License-Identifier: Apache-2.0
 // The scenario engine: resolves placements on the map, fires triggers, runs behaviour trees
-// and moves scripted actors with built-in kinematic controllers (constant velocity along a
-// straight line, a lane, a planned path; lane changes; synchronised arrival; flows).
+// and moves scripted actors. Every motion is one of sim's controllers (loopbench/sim/
+// controllers.h: KeepVelocity, BasicAgent, CutIn, SyncArrivalWithAgent, the flows), stepped here
+// once per tick over the paths the engine plans on the map; the engine is their
+// ControllerContext, so any ScenarioWorld (sim's, or a test's recording one) sees the same motion.
 #include "loopbench/scenarios/scenario_episode.h"
 
 #include <algorithm>
@@ -14,6 +16,8 @@
 #include "loopbench/common/error.h"
 #include "loopbench/common/random.h"
 #include "loopbench/routes/route_planner.h"
+#include "loopbench/sim/actors.h"
+#include "loopbench/sim/controllers.h"
 
 #include "geometry.h"
 #include "scenario_schema.h"
@@ -60,79 +64,28 @@ SignalState ParseState(const std::string& word) {
   return SignalState::kOff;
 }
 
-struct Motion {
-  bool active{false};
-  bool done{false};
-  Path path;
-  double s{0.0};
-  double end_s{kInf};     ///< Done at this arc length.
-  double end_time{kInf};  ///< Done at this time (s since start).
-  double elapsed{0.0};
-  double lateral_from{0.0};  ///< m right of the path, blended to lateral_to over [s0, s1].
-  double lateral_to{0.0};
-  double lateral_s0{0.0};
-  double lateral_s1{0.0};
-  enum class Speed { kConstant, kEgoPlus, kSync } mode{Speed::kConstant};
-  double speed{0.0};
-  /// m/s^2 from the speed it had when the motion started up to `speed` (0: at once, as
-  /// ConstantVelocityAgent); a vehicle that starts from standstill under CARLA's physics.
-  double accel{0.0};
-  double current_speed{0.0};
-  double detection{10.0};
-  bool brake_for_ego{false};
-  Vec2 actor_target;
-  Vec2 ego_target;
-  double end_distance{5.0};
-  double then_speed{-1.0};  ///< cut_in: after the change, go on at this speed for then_distance.
-  double then_distance{0.0};
-  bool keep_heading{false};  ///< Walkers keep their spawn heading.
-  double heading{0.0};
-
-  double Lateral(double at) const {
-    if (at <= lateral_s0) return lateral_from;
-    if (at >= lateral_s1) return lateral_to;
-    const double t = (at - lateral_s0) / (lateral_s1 - lateral_s0);
-    const double smooth = t * t * (3.0 - 2.0 * t);
-    return lateral_from + (lateral_to - lateral_from) * smooth;
-  }
-  Pose2 PoseAt(double at) const {
-    const Pose2 centre = path.At(at);
-    Pose2 pose{centre.ToWorld({0.0, -Lateral(at)}), centre.heading};
-    if (lateral_s1 > lateral_s0 && at > lateral_s0 && at < lateral_s1) {
-      // Heading follows the lane change.
-      const Pose2 ahead = path.At(at + 0.5);
-      const Vec2 next = ahead.ToWorld({0.0, -Lateral(at + 0.5)});
-      pose.heading = std::atan2(next.y - pose.position.y, next.x - pose.position.x);
-    }
-    if (keep_heading) pose.heading = heading;
-    return pose;
-  }
-};
-
 struct ActorRuntime {
   const ActorDecl* decl{nullptr};  ///< Null for flow actors.
   ActorSpawn spawn;
   ScenarioActorState state;
-  Motion motion;
+  /// The controller of its own motion (null while none, and for flow actors: their flow's
+  /// controller moves them). Owned by Impl::drivers.
+  sim::Controller* controller{nullptr};
+  bool done{false};  ///< Its last motion finished (or was stopped).
   int flow{-1};
   bool marker{false};  ///< Never sent to the world.
   bool resolved{false};
 };
 
-struct Flow {
-  std::string name;
-  Path path;
-  double speed{10.0};
-  double gap_min{20.0};
-  double gap_max{50.0};
-  double next_gap{0.0};
-  int last{-1};
-  bool brakes{false};
-  std::string kind{"vehicle"};
-  double lateral{0.0};
+/// A controller the engine steps every tick: one actor's motion, or a flow (flow >= 0).
+struct Driver {
+  std::unique_ptr<sim::Controller> controller;
+  int flow{-1};
+};
+
+struct FlowRuntime {
+  std::string name;  ///< "flow<n>": its actors are "flow<n>#<k>".
   int spawned{0};
-  int max_actors{1000};
-  RandomStream random{0};
 };
 
 struct ConditionRuntime {
@@ -183,7 +136,8 @@ struct ScenarioEpisode::Impl {
   std::map<std::string, Pose2> point_poses;
   std::set<std::string> resolving;
   std::vector<ActorRuntime> actors;
-  std::vector<Flow> flows;
+  std::vector<Driver> drivers;  ///< In the order they started.
+  std::vector<FlowRuntime> flows;
   std::vector<NoiseSource> noise;
   std::vector<ScenarioActorState> states;  ///< Mirror of actors' states for the public view.
   RandomStream noise_random{0};
@@ -202,6 +156,42 @@ struct ScenarioEpisode::Impl {
   double odometer{0.0};
   std::optional<Vec2> last_ego_position;
   EgoState ego;
+  loopbench::Tick tick_now{0};
+  std::vector<ActorView> world_views;  ///< The world's actors at the end of its last step.
+  std::vector<ActorView> snapshot;     ///< What the controllers see this tick, by id.
+  std::set<std::uint32_t> own_ids;     ///< Every world id the engine's actors ever had.
+  std::map<std::uint32_t, int> by_id;  ///< Live world id -> actor index.
+  int stepping_flow{-1};               ///< The flow whose controller runs now, or -1.
+  std::uint64_t controllers_started{0};
+
+  /// The engine as the controllers' ControllerContext.
+  class Host final : public sim::ControllerContext {
+   public:
+    explicit Host(Impl& impl) : impl_(impl) {}
+    loopbench::Tick tick() const override { return impl_.tick_now; }
+    const EgoState& ego() const override { return impl_.ego; }
+    const std::vector<ActorView>& actors() const override { return impl_.snapshot; }
+    SignalState Signal(const std::string& /*signal_id*/, int /*link_index*/) const override {
+      return SignalState::kOff;  // scripted actors get no stop lines: they ignore lights
+    }
+    const std::vector<ContactEvent>& new_contacts() const override {
+      static const std::vector<ContactEvent> kNone;
+      return impl_.world ? impl_.world->NewContacts() : kNone;
+    }
+    ActorId TrySpawn(const sim::ActorSpec& spec) override { return impl_.SpawnFlowActor(spec); }
+    void Remove(ActorId id) override {
+      if (const auto it = impl_.by_id.find(id.value); it != impl_.by_id.end()) {
+        impl_.RemoveActor(it->second);
+      }
+    }
+    void SetPose(ActorId id, const Pose2& pose, Vec2 velocity) override {
+      impl_.SetPose(id, pose, velocity);
+    }
+
+   private:
+    Impl& impl_;
+  };
+  Host host{*this};
   bool wrong_direction_test{true};
   std::vector<CriterionEvent> events;
 
@@ -747,19 +737,148 @@ struct ScenarioEpisode::Impl {
     actor.state.visible = true;
     actor.state.pose = actor.spawn.pose;
     if (!actor.marker && world) actor.state.id = world->Spawn(actor.spawn);
+    if (!actor.state.id.is_null()) {
+      own_ids.insert(actor.state.id.value);
+      by_id[actor.state.id.value] = index;
+    }
   }
 
   void RemoveActor(int index) {
     ActorRuntime& actor = actors[static_cast<size_t>(index)];
     if (actor.state.removed) return;
     if (actor.state.visible && !actor.state.id.is_null() && world) world->Remove(actor.state.id);
+    by_id.erase(actor.state.id.value);
+    DropController(index);
     actor.state.visible = false;
     actor.state.removed = true;
     actor.state.moving = false;
     actor.state.id = {};
     actor.state.velocity = {};
-    actor.motion.active = false;
-    actor.motion.done = true;
+    actor.done = true;
+  }
+
+  // ---- controllers ----
+
+  /// A scenario actor as the controllers see it.
+  static ActorView ViewOf(const ActorRuntime& actor) {
+    ActorView view;
+    view.id = actor.state.id;
+    view.kind = actor.spawn.kind;
+    view.pose = actor.state.pose;
+    view.velocity = actor.state.velocity;
+    view.length = actor.state.length;
+    view.width = actor.state.width;
+    return view;
+  }
+
+  /// The scenario's live actors as they are now and the world's others (background traffic) as
+  /// its last step left them, sorted by id.
+  void BuildSnapshot() {
+    snapshot.clear();
+    for (const ActorRuntime& actor : actors) {
+      if (actor.state.visible && !actor.state.removed && !actor.state.id.is_null()) {
+        snapshot.push_back(ViewOf(actor));
+      }
+    }
+    for (const ActorView& view : world_views) {
+      if (!own_ids.contains(view.id.value)) snapshot.push_back(view);
+    }
+    std::sort(snapshot.begin(), snapshot.end(),
+              [](const ActorView& a, const ActorView& b) { return a.id < b.id; });
+  }
+
+  void SetPose(ActorId id, const Pose2& pose, Vec2 velocity) {
+    const auto it = by_id.find(id.value);
+    if (it == by_id.end()) return;
+    ActorRuntime& actor = actors[static_cast<size_t>(it->second)];
+    actor.state.pose = pose;
+    actor.state.velocity = velocity;
+    if (world) world->Move(id, pose, velocity);
+  }
+
+  /// Ends the actor's own motion, if it has one.
+  void DropController(int index) {
+    ActorRuntime& actor = actors[static_cast<size_t>(index)];
+    if (actor.controller == nullptr) return;
+    std::erase_if(
+        drivers, [&](const Driver& driver) { return driver.controller.get() == actor.controller; });
+    actor.controller = nullptr;
+  }
+
+  std::uint64_t NextControllerSeed() {
+    return MixSeed(MixSeed(seed, std::string_view("controller")), controllers_started++);
+  }
+
+  /// Hands actor `index` to `controller` from this tick on (replacing its last motion).
+  void StartController(int index, std::unique_ptr<sim::Controller> controller) {
+    DropController(index);
+    ActorRuntime& actor = actors[static_cast<size_t>(index)];
+    actor.controller = controller.get();
+    actor.done = false;
+    actor.state.moving = true;
+    drivers.push_back({std::move(controller), -1});
+    BuildSnapshot();
+    actor.controller->Start(host, NextControllerSeed());
+  }
+
+  /// Steps every controller once, in the order they started.
+  void StepControllers() {
+    BuildSnapshot();
+    for (Driver& driver : drivers) {
+      stepping_flow = driver.flow;
+      driver.controller->Step(host, kTickSeconds);
+    }
+    stepping_flow = -1;
+    for (ActorRuntime& actor : actors) {
+      if (actor.controller == nullptr) continue;
+      actor.done = actor.controller->finished();
+      actor.state.moving = !actor.done;
+    }
+  }
+
+  /// ControllerContext::TrySpawn for the flow being stepped: a new flow actor, or the null id
+  /// while its source is not clear.
+  ActorId SpawnFlowActor(const sim::ActorSpec& spec) {
+    if (stepping_flow < 0 || !world) return {};
+    FlowRuntime& flow = flows[static_cast<size_t>(stepping_flow)];
+    ActorRuntime actor;
+    actor.flow = stepping_flow;
+    const bool bicycle = spec.subtype == ActorSubtype::kBicycle;
+    const std::string tag = flow.name + "#" + std::to_string(flow.spawned + 1);
+    actor.spawn.name = scenario->name + "/" + tag;
+    actor.spawn.kind = ActorKind::kVehicle;
+    actor.spawn.model = bicycle ? "bicycle" : "car";
+    const Footprint footprint = DefaultFootprint(actor.spawn.model);
+    actor.spawn.length = footprint.length;
+    actor.spawn.width = footprint.width;
+    actor.spawn.pose = spec.pose;
+    if (!SpawnFree(actor.spawn)) return {};
+    actor.state.name = tag;
+    actor.state.length = actor.spawn.length;
+    actor.state.width = actor.spawn.width;
+    ++flow.spawned;
+    actors.push_back(std::move(actor));
+    const int index = static_cast<int>(actors.size()) - 1;
+    Appear(index);
+    actors.back().state.moving = true;
+    return actors.back().state.id;
+  }
+
+  /// Whether a flow actor fits at its spawn pose now. A car stopped there (queued behind the ego
+  /// or another car) holds the next one back, as Bench2Drive's ActorFlow spawns only when its
+  /// source is clear, instead of the spawn being refused mid-run.
+  bool SpawnFree(const ActorSpawn& spawn) const {
+    const double length = spawn.length + 2.0 * kFlowSpawnClearance;
+    const double width = spawn.width + 2.0 * kFlowSpawnClearance;
+    if (BoxesOverlap(spawn.pose, length, width, ego.pose, ego.length, ego.width)) return false;
+    for (const ActorRuntime& other : actors) {
+      if (!other.state.visible || other.state.removed || other.marker) continue;
+      if (BoxesOverlap(spawn.pose, length, width, other.state.pose, other.state.length,
+                       other.state.width)) {
+        return false;
+      }
+    }
+    return true;
   }
 
   std::vector<int> Indices(const std::vector<std::string>& names) const {
@@ -823,203 +942,189 @@ struct ScenarioEpisode::Impl {
     return Path({source.position, sink.position});
   }
 
+  /// A path planned on the lanes from `from` to `to`, straight when there is none.
+  Path PlannedPath(Vec2 from, Vec2 to, const Behaviour& b) const {
+    try {
+      const DenseRoute path = routes::PlanRoute(network, {from, to}, b.mark.ToString());
+      std::vector<Vec2> points;
+      for (const RoutePoint& p : path.points) points.push_back(p.pose.position);
+      Path planned(std::move(points));
+      if (!planned.empty()) return planned;
+    } catch (const InputError&) {
+    }
+    return Path({from, to});
+  }
+
+  /// sim's form of a path, cut at `length` m (whole when longer). Degenerate paths become a
+  /// short stub along `heading`, so that a controller always has two points.
+  static sim::Path ToSim(const Path& path, const Pose2& start, double length = kInf) {
+    std::vector<Vec2> points;
+    double covered = 0.0;
+    for (const Vec2 p : path.points()) {
+      if (!points.empty()) {
+        const double step = Distance(points.back(), p);
+        if (covered + step >= length) {
+          if (step > 0.0)
+            points.push_back(points.back() + (p - points.back()) * ((length - covered) / step));
+          covered = length;
+          break;
+        }
+        covered += step;
+      }
+      points.push_back(p);
+    }
+    if (points.size() < 2 || covered < 1e-6) {
+      points = {start.position, start.position + start.Forward() * 0.01};
+    }
+    try {
+      return sim::Path(std::move(points));
+    } catch (const std::invalid_argument&) {
+      return sim::Path({start.position, start.position + start.Forward() * 0.01});
+    }
+  }
+
   void StartMotion(const Behaviour& b, int index) {
     ActorRuntime& actor = actors[static_cast<size_t>(index)];
     if (!actor.state.visible) Appear(index);
-    Motion motion;
-    motion.active = true;
     const Pose2 pose = actor.state.pose;
+    const ActorId id = actor.state.id;
     using Kind = Behaviour::Kind;
+    std::unique_ptr<sim::Controller> controller;
     switch (b.kind) {
       case Kind::kKeepVelocity: {
+        // Straight along its heading, reacting to nothing (KeepVelocity). The types use it for
+        // walkers and ConstantVelocityAgent adversaries, both at their speed at once.
+        sim::KeepVelocityParams params;
+        params.actor = id;
+        params.speed = Arg(b, "speed", 0.0);
         const double distance = Arg(b, "distance", kInf);
-        motion.path = Path({pose.position, pose.position + pose.Forward() * 1000.0});
-        motion.speed = Arg(b, "speed", 0.0);
-        motion.end_s = distance;
-        motion.end_time = Arg(b, "duration", kInf);
-        motion.keep_heading = true;
-        motion.heading = pose.heading;
+        params.distance = std::isfinite(distance) ? std::max(distance, 1e-3) : 0.0;
+        params.duration = Arg(b, "duration", 0.0);
+        params.force_speed = true;
+        controller = sim::MakeKeepVelocity(params);
         break;
       }
       case Kind::kDrive: {
+        // Along the lane (or a planned path to its target): a BasicAgent that ignores lights,
+        // at `speed` at once (ConstantVelocityAgent) or gathering it at `accel`.
         const double distance = Arg(b, "distance", kInf);
-        double offset = 0.0;
+        sim::BasicAgentParams params;
+        params.actor = id;
+        double offset = 0.0;  // m right of the lane centre
         if (b.args.points.contains("target")) {
           const Pose2 target = Resolve(b.args.points.at("target"), &ego.pose);
-          try {
-            const DenseRoute path =
-                routes::PlanRoute(network, {pose.position, target.position}, b.mark.ToString());
-            std::vector<Vec2> path_points;
-            for (const RoutePoint& p : path.points) path_points.push_back(p.pose.position);
-            motion.path = Path(path_points);
-          } catch (const InputError&) {
-            motion.path = Path({pose.position, target.position});
-          }
-          motion.end_s = std::min(distance, motion.path.length());
+          params.path = ToSim(PlannedPath(pose.position, target.position, b), pose, distance);
         } else {
-          motion.path = LanePath(pose, std::isfinite(distance) ? distance + 20.0 : 600.0, &offset);
-          motion.end_s = distance;
+          params.path =
+              ToSim(LanePath(pose, std::isfinite(distance) ? distance + 20.0 : 600.0, &offset),
+                    pose, distance);
         }
-        motion.lateral_from = offset;
-        motion.lateral_to = b.args.values.contains("lateral") ? Arg(b, "lateral", 0.0) : offset;
-        motion.lateral_s0 = 0.0;
-        motion.lateral_s1 = 8.0;
-        motion.speed = Arg(b, "speed", 0.0);
-        motion.accel = Arg(b, "accel", 0.0);
-        motion.current_speed = Norm(actor.state.velocity);
-        motion.end_time = Arg(b, "duration", kInf);
-        motion.brake_for_ego = Flag(b, "brake_for_ego", false);
+        params.lateral_offset = -offset;
+        if (b.args.values.contains("lateral")) params.lateral_offset_end = -Arg(b, "lateral", 0.0);
+        params.target_speed = Arg(b, "speed", 0.0);
+        const double accel = Arg(b, "accel", 0.0);
+        params.force_speed = accel <= 0.0;
+        if (accel > 0.0) params.acceleration = accel;
+        params.duration = Arg(b, "duration", 0.0);
+        params.detection.ignore_lights = true;
+        params.detection.ignore_vehicles = !Flag(b, "brake_for_ego", false);
+        params.detection.base_vehicle_threshold = 10.0;
+        params.match_leader_speed = true;
+        controller = sim::MakeBasicAgent(std::move(params));
         break;
       }
       case Kind::kCutIn: {
         const std::string direction = Word(b, "direction", "left");
         const int target = TargetLane(pose, direction, b.mark);
         const LanePoint point = ProjectOnLane(network, target, pose.position);
-        motion.path = Path(FollowLane(network, target, point.s, 400.0));
-        const double speed = b.args.values.contains("speed")
-                                 ? Arg(b, "speed", 0.0)
-                                 : Arg(b, "speed_ego_percent", 100.0) / 100.0 * ego.speed();
-        motion.speed = std::max(speed, 1.0);
-        // CARLA's lane_change: path lengths = time x the actor's own speed, at least 0.1 m.
-        const double own = std::max(Norm(actor.state.velocity), 0.0);
-        const double same = std::max(0.1, Arg(b, "same_lane_time", 0.0) * own);
-        const double change = std::max(Arg(b, "change_time", 2.0) * motion.speed * 0.5, 3.0);
-        const double other = std::max(0.1, Arg(b, "other_lane_time", 2.0) * motion.speed);
-        motion.lateral_from = point.right;
-        motion.lateral_to = 0.0;
-        motion.lateral_s0 = same;
-        motion.lateral_s1 = same + change;
-        motion.end_s = same + change + other;
-        motion.accel = Arg(b, "accel", 0.0);
-        motion.current_speed = own;
-        motion.then_speed = Arg(b, "then_speed", -1.0);
-        motion.then_distance = Arg(b, "then_distance", 0.0);
+        sim::CutInParams params;
+        params.actor = id;
+        params.to_lane = ToSim(Path(FollowLane(network, target, point.s, 400.0)), pose);
+        if (b.args.values.contains("speed")) {
+          params.target_speed = Arg(b, "speed", 0.0);
+        } else {
+          params.speed_percentage = Arg(b, "speed_ego_percent", 100.0);
+        }
+        params.same_lane_time = Arg(b, "same_lane_time", 0.0);
+        params.change_time = Arg(b, "change_time", 2.0);
+        params.other_lane_time = Arg(b, "other_lane_time", 2.0);
+        params.acceleration = Arg(b, "accel", 0.0);  // 0: at once
+        params.then_speed = Arg(b, "then_speed", 0.0);
+        params.then_distance = Arg(b, "then_distance", 0.0);
+        controller = sim::MakeCutIn(std::move(params));
         break;
       }
       case Kind::kSyncArrival: {
-        motion.actor_target = Resolve(b.args.points.at("actor_target"), &ego.pose).position;
-        motion.ego_target = Resolve(b.args.points.at("ego_target"), &ego.pose).position;
-        try {
-          const DenseRoute path =
-              routes::PlanRoute(network, {pose.position, motion.actor_target}, b.mark.ToString());
-          std::vector<Vec2> path_points;
-          for (const RoutePoint& p : path.points) path_points.push_back(p.pose.position);
-          motion.path = Path(path_points);
-        } catch (const InputError&) {
-          motion.path = Path({pose.position, motion.actor_target});
-        }
-        motion.mode = Motion::Speed::kSync;
-        motion.end_distance = Arg(b, "end_distance", 5.0);
+        sim::SyncArrivalParams params;
+        params.actor = id;
+        params.actor_target = Resolve(b.args.points.at("actor_target"), &ego.pose).position;
+        params.ego_target = Resolve(b.args.points.at("ego_target"), &ego.pose).position;
+        params.path = ToSim(PlannedPath(pose.position, params.actor_target, b), pose);
+        params.end_distance = Arg(b, "end_distance", 5.0);
+        controller = sim::MakeSyncArrival(std::move(params));
         break;
       }
       case Kind::kChaseEgo: {
+        // AdaptiveConstantVelocityAgent: the ego's speed plus speed_over_ego at once, matching
+        // the speed of a vehicle in its path within detection + v.
         double offset = 0.0;
-        motion.path = LanePath(pose, 800.0, &offset);
-        motion.lateral_from = motion.lateral_to = offset;
-        motion.mode = Motion::Speed::kEgoPlus;
-        motion.speed = Arg(b, "speed_over_ego", 25.0);
-        motion.detection = Arg(b, "detection", 10.0);
-        motion.brake_for_ego = true;
+        sim::BasicAgentParams params;
+        params.actor = id;
+        params.path = ToSim(LanePath(pose, 800.0, &offset), pose);
+        params.lateral_offset = -offset;
+        params.speed_over_ego = Arg(b, "speed_over_ego", 25.0);
+        params.force_speed = true;
+        params.match_leader_speed = true;
+        params.detection.ignore_lights = true;
+        params.detection.base_vehicle_threshold = Arg(b, "detection", 10.0);
+        params.detection.detection_speed_ratio = 1.0;
+        controller = sim::MakeBasicAgent(std::move(params));
         break;
       }
       default:
         return;
     }
-    actor.motion = std::move(motion);
-    actor.state.moving = true;
+    StartController(index, std::move(controller));
   }
 
   void StartFlow(const Behaviour& b) {
-    Flow flow;
-    flow.name = "flow" + std::to_string(flows.size() + 1);
-    flow.path = FlowPath(b, &ego.pose);
-    flow.speed = Arg(b, "speed", 10.0);
-    flow.gap_min = Arg(b, "gap_min", 20.0);
-    flow.gap_max = std::max(flow.gap_min, Arg(b, "gap_max", 50.0));
-    flow.brakes = Flag(b, "brakes", false);
-    flow.kind = Word(b, "kind", "vehicle");
-    flow.lateral = Arg(b, "lateral", 0.0);
-    flow.max_actors = static_cast<int>(Arg(b, "max_actors", 1000.0));
-    flow.random = RandomStream(MixSeed(seed, "flow" + std::to_string(flows.size())));
-    flow.next_gap = flow.random.Uniform(flow.gap_min, flow.gap_max + 1e-9);
     const int flow_index = static_cast<int>(flows.size());
-    flows.push_back(std::move(flow));
-    if (Flag(b, "prefill", false)) {
-      Flow& f = flows.back();
-      // Fill from the sink end back to the source, U(gap) apart.
-      std::vector<double> positions;
-      for (double s = f.path.length() - kSinkDistance - 1.0; s > 0.0;
-           s -= f.random.Uniform(f.gap_min, f.gap_max + 1e-9)) {
-        positions.push_back(s);
-      }
-      // Sink end first, so that the last one spawned, which the source's gap is measured
-      // from, is the one nearest the source.
-      for (const double s : positions) SpawnFlowActor(flow_index, s);
+    FlowRuntime flow;
+    flow.name = "flow" + std::to_string(flow_index + 1);
+    sim::FlowParams params;
+    params.name = flow.name;
+    params.path = ToSim(FlowPath(b, &ego.pose), ego.pose);
+    params.speed = Arg(b, "speed", 10.0);
+    params.gap_min = Arg(b, "gap_min", 20.0);
+    params.gap_max = std::max(params.gap_min, Arg(b, "gap_max", 50.0));
+    params.sink_distance = kSinkDistance;
+    params.initial_actors = Flag(b, "prefill", false);
+    const double lateral = Arg(b, "lateral", 0.0);  // m to the right
+    params.lateral_offset = -lateral;
+    params.max_actors = static_cast<int>(Arg(b, "max_actors", 0.0));
+    if (Word(b, "kind", "vehicle") == "bicycle") {
+      // BicycleFlow: BasicAgents ignoring lights and vehicles.
+      params.subtype = ActorSubtype::kBicycle;
+      params.constant_until_contact = false;
+      params.detection.ignore_lights = true;
+      params.detection.ignore_vehicles = true;
+    } else if (Flag(b, "brakes", false)) {
+      // OppositeActorFlow (10 m + 1.6 v) or, shifted over the centre line, InvadingActorFlow
+      // (10 m + 2 v): BasicAgents braking for what is in their path.
+      params.constant_until_contact = false;
+      params.detection.ignore_lights = true;
+      params.detection.base_vehicle_threshold = 10.0;
+      params.detection.detection_speed_ratio = lateral != 0.0 ? 2.0 : 1.6;
+    } else {
+      // ActorFlow: constant velocity, ignoring everything until one of them collides.
+      params.constant_until_contact = true;
     }
-  }
-
-  void SpawnFlowActor(int flow_index, double s) {
-    Flow& flow = flows[static_cast<size_t>(flow_index)];
-    if (flow.spawned >= flow.max_actors) return;
-    ActorRuntime actor;
-    actor.flow = flow_index;
-    const bool bicycle = flow.kind == "bicycle";
-    actor.spawn.name = scenario->name + "/" + flow.name + "#" + std::to_string(flow.spawned + 1);
-    actor.spawn.kind = ActorKind::kVehicle;
-    actor.spawn.model = bicycle ? "bicycle" : "car";
-    const Footprint footprint = DefaultFootprint(actor.spawn.model);
-    actor.spawn.length = footprint.length;
-    actor.spawn.width = footprint.width;
-    actor.motion.active = true;
-    actor.motion.path = flow.path;
-    actor.motion.s = s;
-    actor.motion.speed = flow.speed;
-    actor.motion.end_s = flow.path.length() - kSinkDistance;
-    actor.motion.lateral_from = actor.motion.lateral_to = flow.lateral;
-    actor.motion.brake_for_ego = flow.brakes;
-    actor.spawn.pose = actor.motion.PoseAt(s);
-    actor.state.name = flow.name + "#" + std::to_string(flow.spawned + 1);
-    actor.state.length = actor.spawn.length;
-    actor.state.width = actor.spawn.width;
-    actor.state.moving = true;
-    ++flow.spawned;
-    actors.push_back(std::move(actor));
-    const int index = static_cast<int>(actors.size()) - 1;
-    flow.last = index;
-    Appear(index);
-    actors[static_cast<size_t>(index)].state.moving = true;
-  }
-
-  /// Whether the next car of `flow` fits at its source now. A car stopped there (queued behind
-  /// the ego or another car) holds the next one back, as Bench2Drive's ActorFlow spawns only
-  /// when its source is clear, instead of the spawn being refused mid-run.
-  bool SourceFree(const Flow& flow) const {
-    const Footprint footprint = DefaultFootprint(flow.kind == "bicycle" ? "bicycle" : "car");
-    const Pose2 centre = flow.path.At(0.0);
-    const Pose2 source{centre.ToWorld({0.0, -flow.lateral}), centre.heading};
-    const double length = footprint.length + 2.0 * kFlowSpawnClearance;
-    const double width = footprint.width + 2.0 * kFlowSpawnClearance;
-    if (BoxesOverlap(source, length, width, ego.pose, ego.length, ego.width)) return false;
-    for (const ActorRuntime& actor : actors) {
-      if (!actor.state.visible || actor.state.removed || actor.marker) continue;
-      if (BoxesOverlap(source, length, width, actor.state.pose, actor.state.length,
-                       actor.state.width)) {
-        return false;
-      }
-    }
-    return true;
-  }
-
-  void TickFlows() {
-    for (size_t f = 0; f < flows.size(); ++f) {
-      Flow& flow = flows[f];
-      const bool clear = flow.last < 0 || actors[static_cast<size_t>(flow.last)].state.removed ||
-                         actors[static_cast<size_t>(flow.last)].motion.s > flow.next_gap;
-      if (clear && SourceFree(flow)) {
-        SpawnFlowActor(static_cast<int>(f), 0.0);
-        flow.next_gap = flow.random.Uniform(flow.gap_min, flow.gap_max + 1e-9);
-      }
-    }
+    flows.push_back(flow);
+    drivers.push_back({sim::MakeFlow(std::move(params)), flow_index});
+    BuildSnapshot();
+    stepping_flow = flow_index;
+    drivers.back().controller->Start(host, MixSeed(seed, "flow" + std::to_string(flow_index)));
+    stepping_flow = -1;
   }
 
   void ApplyLights(const Behaviour& b) {
@@ -1168,7 +1273,7 @@ struct ScenarioEpisode::Impl {
                    Distance(actor->state.pose.position, ego.pose.position) < c.amount;
         break;
       case Kind::kActorDone:
-        now_true = actor && (actor->state.removed || actor->motion.done);
+        now_true = actor && (actor->state.removed || actor->done);
         break;
       case Kind::kActorAheadOfEgo:
         now_true = actor && actor->state.visible &&
@@ -1215,8 +1320,8 @@ struct ScenarioEpisode::Impl {
       case Kind::kStop:
         for (int index : node.actors) {
           ActorRuntime& actor = actors[static_cast<size_t>(index)];
-          actor.motion.active = false;
-          actor.motion.done = true;
+          DropController(index);
+          actor.done = true;
           actor.state.moving = false;
           actor.state.velocity = {};
           if (world && !actor.state.id.is_null()) world->Move(actor.state.id, actor.state.pose, {});
@@ -1299,7 +1404,7 @@ struct ScenarioEpisode::Impl {
         bool all = true;
         for (int index : node.actors) {
           const ActorRuntime& actor = actors[static_cast<size_t>(index)];
-          all = all && (actor.motion.done || actor.state.removed);
+          all = all && (actor.done || actor.state.removed);
         }
         node.done = all;
         break;
@@ -1311,60 +1416,6 @@ struct ScenarioEpisode::Impl {
         break;  // flows, chases and noise run until the scenario ends
     }
     return node.done;
-  }
-
-  /// Moves every actor with an active motion by one tick.
-  void MoveActors() {
-    for (size_t i = 0; i < actors.size(); ++i) {
-      ActorRuntime& actor = actors[i];
-      Motion& m = actor.motion;
-      if (!m.active || m.done || !actor.state.visible) continue;
-      double speed = m.speed;
-      if (m.accel > 0.0 && m.mode == Motion::Speed::kConstant) {
-        m.current_speed = std::min(m.speed, m.current_speed + m.accel * kTickSeconds);
-        speed = m.current_speed;
-      }
-      if (m.mode == Motion::Speed::kEgoPlus) speed = ego.speed() + m.speed;
-      if (m.mode == Motion::Speed::kSync) {
-        const double ego_speed = ego.speed();
-        const double ego_distance = Distance(ego.pose.position, m.ego_target);
-        const double actor_distance = Distance(actor.state.pose.position, m.actor_target);
-        speed = ego_speed > 0.1 ? std::min(40.0, actor_distance / (ego_distance / ego_speed)) : 0.0;
-        if (actor_distance < m.end_distance) m.done = true;
-      }
-      if (m.brake_for_ego) {
-        // Bounding-box detection ahead along the heading: match the ego's speed, never hit it.
-        const Vec2 local = actor.state.pose.ToLocal(ego.pose.position);
-        const double gap = local.x - (actor.state.length + ego.length) / 2.0;
-        if (local.x > 0.0 && std::fabs(local.y) < (actor.state.width + ego.width) / 2.0 + 0.3 &&
-            gap < m.detection + speed) {
-          const double ego_along = Dot(ego.velocity, actor.state.pose.Forward());
-          speed = gap < 2.0 ? 0.0 : std::min(speed, std::max(0.0, ego_along));
-        }
-      }
-      const double step = speed * kTickSeconds;
-      m.s += step;
-      m.elapsed += kTickSeconds;
-      const double travelled = m.s;
-      const Pose2 pose = m.PoseAt(m.s);
-      actor.state.velocity = (pose.position - actor.state.pose.position) * (1.0 / kTickSeconds);
-      actor.state.pose = pose;
-      if (world && !actor.state.id.is_null())
-        world->Move(actor.state.id, pose, actor.state.velocity);
-      if (travelled >= m.end_s || m.elapsed >= m.end_time - 1e-9) {
-        if (m.then_speed > 0.0) {
-          // cut_in's follow-up: go on along the lane.
-          m.speed = m.then_speed;
-          m.end_s = m.s + m.then_distance;
-          m.then_speed = -1.0;
-        } else {
-          m.done = true;
-          actor.state.velocity = {};
-          actor.state.moving = false;
-          if (actor.flow >= 0) RemoveActor(static_cast<int>(i));
-        }
-      }
-    }
   }
 
   void Finish(bool by_timeout) {
@@ -1389,6 +1440,7 @@ struct ScenarioEpisode::Impl {
       }
     }
     for (size_t i = 0; i < actors.size(); ++i) RemoveActor(static_cast<int>(i));
+    drivers.clear();
     flows.clear();
     noise.clear();
     if (world) {
@@ -1400,9 +1452,12 @@ struct ScenarioEpisode::Impl {
     wrong_direction_test = true;
   }
 
-  ScenarioTickResult Step(loopbench::Tick tick, const EgoState& ego_state) {
+  ScenarioTickResult Step(loopbench::Tick tick, const EgoState& ego_state,
+                          const std::vector<ActorView>& views) {
     now = TickToSeconds(tick);
+    tick_now = tick;
     ego = ego_state;
+    world_views = views;
     if (last_ego_position) odometer += Distance(*last_ego_position, ego.pose.position);
     last_ego_position = ego.pose.position;
     ego_s = route.Project(ego.pose.position, &ego_index, 30);
@@ -1420,8 +1475,7 @@ struct ScenarioEpisode::Impl {
       bool behaviour_done = false;
       // A lane or point that cannot be resolved now refuses the route (InputError).
       Guard([&] { behaviour_done = TickNode(root); });
-      TickFlows();
-      MoveActors();
+      StepControllers();
       const bool end_reached = end && Holds(*end);
       if (now - trigger_time >= timeout - 1e-9) {
         Finish(true);
@@ -1482,8 +1536,13 @@ void ScenarioEpisode::Start(ScenarioWorld& world) {
 }
 
 ScenarioTickResult ScenarioEpisode::Tick(loopbench::Tick tick, const EgoState& ego,
-                                         const std::vector<ActorView>& /*actors*/) {
-  return impl_->Step(tick, ego);
+                                         const std::vector<ActorView>& actors) {
+  return impl_->Step(tick, ego, actors);
+}
+
+const std::vector<ContactEvent>& ScenarioWorld::NewContacts() const {
+  static const std::vector<ContactEvent> kNone;
+  return kNone;
 }
 
 const Scenario& ScenarioEpisode::scenario() const { return *impl_->scenario; }

@@ -54,6 +54,7 @@ class SimWorld : public ScenarioWorld {
     world_.SetActorPose(id, pose, velocity);
   }
   void Remove(ActorId id) override { world_.RemoveActor(id); }
+  const std::vector<ContactEvent>& NewContacts() const override { return world_.new_contacts(); }
   void OverrideSignal(const std::string& signal_id, int link_index, SignalState state) override {
     world_.FreezeSignal(signal_id, link_index,
                         state == SignalState::kOff ? SignalState::kRed : state);

@@ -131,7 +131,11 @@ Hazard FindHazard(const ControllerContext& context, const Path& path, const Path
     if (Distance(pose.position, here) > range + driver.length + length + 5.0) return;
     const Path::Projection p = path.Project(pose.position, driver.s, front + range + length);
     if (p.s <= driver.s) return;
+    // In its way: the footprints overlap sideways and the other's centre is in its lane (CARLA's
+    // agents test lane membership: a car in the next lane is passed, even by an actor shifted
+    // towards it, as InvadingActorFlow's are).
     if (std::abs(p.lateral - lateral) > 0.5 * (driver.width + width) + 0.2) return;
+    if (std::abs(p.lateral) > detection.lane_half_width) return;
     const double gap = p.s - 0.5 * length - front;
     if (gap > range || gap >= hazard.gap) return;
     hazard.found = true;
@@ -143,6 +147,9 @@ Hazard FindHazard(const ControllerContext& context, const Path& path, const Path
     const EgoState& ego = context.ego();
     consider(ActorId{}, ego.pose, ego.velocity, ego.length, ego.width);
     for (const ActorView& actor : context.actors()) {
+      // CARLA's agents look at vehicles only (a parked car is one); walkers and props they
+      // ignore, so that InvadingActorFlow's cars pass the cones that push them over.
+      if (actor.kind != ActorKind::kVehicle && actor.subtype != ActorSubtype::kParkedCar) continue;
       consider(actor.id, actor.pose, actor.velocity, actor.length, actor.width);
     }
   }
@@ -179,22 +186,38 @@ class BasicAgent final : public Controller {
       driver_.length = view->length;
       driver_.width = view->width;
     }
+    start_s_ = driver_.s;
   }
 
   void Step(ControllerContext& context, double dt) override {
     if (FindActor(context, params_.actor) == nullptr) return;  // removed by someone else
+    elapsed_ += dt;
+    if (params_.duration > 0.0 && elapsed_ >= params_.duration - 1e-9) finished_ = true;
+    if (finished_) {  // stands where it stopped
+      driver_.speed = 0.0;
+      context.SetPose(params_.actor, PoseAt(driver_.s), {});
+      return;
+    }
     if (TouchedEgo(context, params_.actor)) collided_ = true;
     const bool forced = params_.force_speed && !collided_;
-    const Hazard hazard = FindHazard(context, params_.path, driver_, params_.lateral_offset,
+    const double target = params_.speed_over_ego
+                              ? std::max(0.0, context.ego().speed() + *params_.speed_over_ego)
+                              : params_.target_speed;
+    // A forced speed is its speed from this tick on: it sets the detection range at once.
+    PathDriver looking = driver_;
+    if (forced) looking.speed = std::max(looking.speed, target);
+    const Hazard hazard = FindHazard(context, params_.path, looking, Lateral(driver_.s),
                                      params_.detection, params_.stops);
     double speed = driver_.speed;
     if (hazard.found && params_.match_leader_speed && forced && !hazard.light) {
-      speed = std::clamp(hazard.speed, 0.0, params_.target_speed);
+      // Matching a leader's speed one tick late never closes the last metres: it stops there.
+      speed = hazard.gap < kStandOffGap ? 0.0 : std::clamp(hazard.speed, 0.0, target);
     } else if (hazard.found) {
       speed = forced ? 0.0 : std::max(0.0, speed - params_.deceleration * dt);
+    } else if (forced) {
+      speed = target;
     } else {
-      speed = forced ? params_.target_speed
-                     : std::min(params_.target_speed, speed + params_.acceleration * dt);
+      speed = std::min(target, speed + params_.acceleration * dt);
     }
     driver_.s += speed * dt;
     if (driver_.s >= params_.path.length()) {
@@ -203,15 +226,39 @@ class BasicAgent final : public Controller {
       finished_ = true;
     }
     driver_.speed = speed;
-    const Pose2 pose = params_.path.PoseAt(driver_.s, params_.lateral_offset);
+    const Pose2 pose = PoseAt(driver_.s);
     context.SetPose(params_.actor, pose, VelocityAlong(pose, speed));
   }
 
   bool finished() const override { return finished_; }
 
  private:
+  /// m to the left of the path at arc length s.
+  double Lateral(double s) const {
+    if (!params_.lateral_offset_end || params_.lateral_change_length <= 0.0) {
+      return params_.lateral_offset;
+    }
+    const double t = std::clamp((s - start_s_) / params_.lateral_change_length, 0.0, 1.0);
+    const double smooth = t * t * (3.0 - 2.0 * t);
+    return params_.lateral_offset + (*params_.lateral_offset_end - params_.lateral_offset) * smooth;
+  }
+  /// The pose at arc length s, heading along the offset line while the offset changes.
+  Pose2 PoseAt(double s) const {
+    Pose2 pose = params_.path.PoseAt(s, Lateral(s));
+    if (params_.lateral_offset_end && s > start_s_ &&
+        s < start_s_ + params_.lateral_change_length) {
+      const Vec2 ahead = params_.path.PoseAt(s + 0.5, Lateral(s + 0.5)).position;
+      pose.heading = std::atan2(ahead.y - pose.position.y, ahead.x - pose.position.x);
+    }
+    return pose;
+  }
+
+  static constexpr double kStandOffGap = 2.0;  // m, bumper to bumper
+
   BasicAgentParams params_;
   PathDriver driver_;
+  double start_s_{0.0};
+  double elapsed_{0.0};
   bool collided_{false};
   bool finished_{false};
 };
@@ -285,14 +332,17 @@ class SyncArrival final : public Controller {
     if (remaining <= params_.end_distance) finished_ = true;
     const EgoState& ego = context.ego();
     const double ego_speed = ego.speed();
-    double speed = 0.0;
-    if (!finished_ && ego_speed > 0.0) {
-      const double ego_time = Distance(ego.pose.position, params_.ego_target) / ego_speed;
-      speed = ego_time > 0.0 ? std::min(params_.max_speed, remaining / ego_time) : 0.0;
+    if (!finished_) {
+      speed_ = 0.0;
+      if (ego_speed > 0.0) {
+        const double ego_time = Distance(ego.pose.position, params_.ego_target) / ego_speed;
+        speed_ = ego_time > 0.0 ? std::min(params_.max_speed, remaining / ego_time) : 0.0;
+      }
     }
-    s_ = std::min(params_.path.length(), s_ + speed * dt);
+    s_ = std::min(params_.path.length(), s_ + speed_ * dt);
+    if (s_ >= params_.path.length()) speed_ = 0.0;
     const Pose2 pose = params_.path.PoseAt(s_);
-    context.SetPose(params_.actor, pose, VelocityAlong(pose, speed));
+    context.SetPose(params_.actor, pose, VelocityAlong(pose, speed_));
   }
 
   bool finished() const override { return finished_; }
@@ -300,6 +350,7 @@ class SyncArrival final : public Controller {
  private:
   SyncArrivalParams params_;
   double s_{0.0};
+  double speed_{0.0};  // m/s, the last synchronised speed once finished
   bool finished_{false};
 };
 
@@ -314,19 +365,27 @@ class CutIn final : public Controller {
     const ActorView* view = FindActor(context, params_.actor);
     if (view == nullptr) return;
     speed_ = Norm(view->velocity);
-    target_speed_ = 0.01 * params_.speed_percentage * context.ego().speed();
-    const double from_s = params_.from_lane.Project(view->pose.position).s;
-    const double same = std::max(0.1, params_.same_lane_time * speed_);
-    const double change = std::max(0.1, params_.change_time * speed_);
-    const double other = std::max(0.1, params_.other_lane_time * speed_);
-    const double to_s = params_.to_lane.Project(params_.from_lane.PoseAt(from_s).position).s;
+    // At least 1 m/s, so that a cut-in beside a standing ego still completes.
+    target_speed_ = std::max(
+        kMinSpeed, params_.target_speed ? *params_.target_speed
+                                        : 0.01 * params_.speed_percentage * context.ego().speed());
+    const bool own_lane = params_.from_lane.points().size() >= 2;
+    const Path& from = own_lane ? params_.from_lane : params_.to_lane;
+    const Path::Projection start = from.Project(view->pose.position);
+    const double from_lateral = own_lane ? 0.0 : start.lateral;
+    const double from_s = start.s;
+    const double same = std::max(kMinLeg, params_.same_lane_time * speed_);
+    const double change =
+        std::max({kMinLeg, params_.min_change_length, params_.change_time * speed_});
+    const double other = std::max(kMinLeg, params_.other_lane_time * speed_);
+    const double to_s = params_.to_lane.Project(from.PoseAt(from_s, from_lateral).position).s;
     // The manoeuvre as a polyline at 0.5 m steps: same lane, a smooth blend, the other lane.
     std::vector<Vec2> points;
     const double total = same + change + other;
     const int steps = std::max(2, static_cast<int>(std::ceil(total / 0.5)));
     for (int i = 0; i <= steps; ++i) {
       const double u = total * static_cast<double>(i) / static_cast<double>(steps);
-      const Vec2 a = params_.from_lane.PoseAt(from_s + u).position;
+      const Vec2 a = from.PoseAt(from_s + u, from_lateral).position;
       const Vec2 b = params_.to_lane.PoseAt(to_s + u).position;
       const double t = std::clamp((u - same) / change, 0.0, 1.0);
       const double blend = t * t * (3.0 - 2.0 * t);
@@ -339,18 +398,23 @@ class CutIn final : public Controller {
 
   void Step(ControllerContext& context, double dt) override {
     if (!started_ || FindActor(context, params_.actor) == nullptr) return;
-    if (speed_ < target_speed_) {
-      speed_ = std::min(target_speed_, speed_ + params_.acceleration * dt);
+    const bool follow_up = s_ >= manoeuvre_.length() && params_.then_speed > 0.0;
+    const double target = follow_up ? params_.then_speed : target_speed_;
+    if (params_.acceleration <= 0.0) {
+      speed_ = target;
+    } else if (speed_ < target) {
+      speed_ = std::min(target, speed_ + params_.acceleration * dt);
     } else {
-      speed_ = std::max(target_speed_, speed_ - params_.acceleration * dt);
+      speed_ = std::max(target, speed_ - params_.acceleration * dt);
     }
     s_ += speed_ * dt;
     Pose2 pose;
     if (s_ < manoeuvre_.length()) {
       pose = manoeuvre_.PoseAt(s_);
     } else {
-      finished_ = true;
       const double on_lane = end_s_on_to_lane_ + (s_ - manoeuvre_.length());
+      const double follow_up_length = params_.then_speed > 0.0 ? params_.then_distance : 0.0;
+      if (s_ >= manoeuvre_.length() + follow_up_length) finished_ = true;
       if (on_lane >= params_.to_lane.length()) speed_ = 0.0;
       pose = params_.to_lane.PoseAt(on_lane);
     }
@@ -360,6 +424,9 @@ class CutIn final : public Controller {
   bool finished() const override { return finished_; }
 
  private:
+  static constexpr double kMinLeg = 0.1;    // m, CARLA's shortest lane-change leg
+  static constexpr double kMinSpeed = 1.0;  // m/s
+
   CutInParams params_;
   Path manoeuvre_;
   double end_s_on_to_lane_{0.0};
@@ -442,6 +509,7 @@ class Flow final : public Controller {
   double SampleGap() { return random_.Uniform(params_.gap_min, params_.gap_max); }
 
   bool SpawnAt(ControllerContext& context, double s) {
+    if (params_.max_actors > 0 && spawned_ >= params_.max_actors) return false;
     ActorSpec spec = ActorSpec::Of(params_.subtype, params_.path.PoseAt(s, params_.lateral_offset),
                                    params_.name + "/" + std::to_string(spawned_));
     const ActorId id = context.TrySpawn(spec);

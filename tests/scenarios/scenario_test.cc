@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The scenario language: parsing and its errors, validation against a town, and the engine's
 // triggers and actors for Bench2Drive types, with a synthetic ego driving the route.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -465,6 +466,143 @@ TEST(ScenarioEngine, ConstructionObstacleTwoWaysDisablesTheWrongLaneTestAndTimes
   ASSERT_EQ(run.events.size(), 1u);
   EXPECT_EQ(run.events[0].criterion, "scenario_timeout");
   EXPECT_TRUE(run.events[0].failed);
+}
+
+/// A recording world that reports the ego's contacts the test tells it about.
+class ContactWorld : public RecordingWorld {
+ public:
+  const std::vector<ContactEvent>& NewContacts() const override { return contacts; }
+  std::vector<ContactEvent> contacts;
+};
+
+/// An ActorFlow from the route start through an ego standing 40 m along it; the flow cars' speeds
+/// and poses over `seconds`. With `report_contacts`, the first overlap of a flow car with the ego
+/// is reported as a contact, as sim::World does.
+struct FlowRun {
+  std::vector<ScenarioActorState> cars;  ///< At the end.
+  std::vector<std::string> slowed;       ///< Cars that ever went below the flow speed.
+  EgoState ego;
+  bool contact{false};
+};
+
+FlowRun RunFlowThroughStandingEgo(const std::filesystem::path& file, bool report_contacts,
+                                  double seconds) {
+  auto scenario = std::make_shared<const Scenario>(LoadScenario(file));
+  const routes::RoadNetwork network =
+      routes::RoadNetwork::Load(routes::ResolveTown(scenario->town));
+  const DenseRoute route = routes::PlanRoute(network, scenario->keypoints, file.string());
+  ScenarioEpisode episode(scenario, network, route, 3);
+  ContactWorld world;
+  episode.Start(world);
+  FlowRun run;
+  run.ego.pose = route.points.front().pose;
+  run.ego.pose.position = run.ego.pose.ToWorld({40.0, 0.0});
+  std::set<std::string> slowed;
+  for (Tick tick = 0; tick < static_cast<Tick>(std::lround(seconds / kTickSeconds)); ++tick) {
+    world.contacts.clear();
+    for (const auto& actor : episode.actors()) {
+      if (!report_contacts || run.contact || !actor.visible) continue;
+      if (Overlap(run.ego.pose, run.ego.length, run.ego.width, actor.pose, actor.length,
+                  actor.width)) {
+        world.contacts.push_back({tick, actor.id, ActorKind::kVehicle, run.ego.pose.position});
+        run.contact = true;
+      }
+    }
+    episode.Tick(tick, run.ego, {});
+    for (const auto& actor : episode.actors()) {
+      if (actor.visible && Norm(actor.velocity) < 8.0 - 1e-6) slowed.insert(actor.name);
+    }
+  }
+  for (const auto& actor : episode.actors()) {
+    if (actor.visible) run.cars.push_back(actor);
+  }
+  run.slowed.assign(slowed.begin(), slowed.end());
+  return run;
+}
+
+TEST_F(ScenarioFileTest, ActorFlowRespectsVehiclesOnceOneOfItsCarsCollided) {
+  // Catalogue 1.3: constant velocity through everything until any flow car's collision sensor
+  // fires, then all flow cars respect vehicles (sim's ActorFlow controller).
+  const auto file = Write(R"(name: flow_collision
+town: town01_grid
+keypoints: [[20, 194.75], [170, 194.75]]
+trigger: {from: route, s: 5}
+behaviour:
+  actor_flow: {source: {from: route, s: 0}, sink: {from: route, s: 145}, speed: 8, gap: [15, 15]}
+)");
+  // Without a contact every car keeps 8 m/s, through the ego.
+  const FlowRun blind = RunFlowThroughStandingEgo(file, false, 12.0);
+  EXPECT_TRUE(blind.slowed.empty()) << blind.slowed.front();
+  ASSERT_GE(blind.cars.size(), 4u);
+  EXPECT_GT(blind.ego.pose.ToLocal(blind.cars.front().pose.position).x, 5.0);  // went through
+
+  // After the first car hits the ego, the cars behind it brake and stop short of the ego.
+  const FlowRun hit = RunFlowThroughStandingEgo(file, true, 15.0);
+  ASSERT_TRUE(hit.contact);
+  ASSERT_GE(hit.cars.size(), 3u);
+  for (size_t i = 1; i < hit.cars.size(); ++i) {
+    const ScenarioActorState& car = hit.cars[i];
+    EXPECT_LT(Norm(car.velocity), 0.1) << car.name;
+    EXPECT_FALSE(
+        Overlap(hit.ego.pose, hit.ego.length, hit.ego.width, car.pose, car.length, car.width))
+        << car.name;
+    EXPECT_LT(hit.ego.pose.ToLocal(car.pose.position).x, 0.0) << car.name;  // still behind it
+  }
+}
+
+/// m from `p` to the route polyline.
+double DistanceToRoute(const DenseRoute& route, Vec2 p) {
+  double best = 1e300;
+  for (size_t i = 1; i < route.points.size(); ++i) {
+    const Vec2 a = route.points[i - 1].pose.position;
+    const Vec2 b = route.points[i].pose.position;
+    const Vec2 d = b - a;
+    const double t = std::clamp(Dot(p - a, d) / std::max(1e-12, Dot(d, d)), 0.0, 1.0);
+    best = std::min(best, Distance(p, a + d * t));
+  }
+  return best;
+}
+
+TEST(ScenarioEngine, HighwayCutInChangesLaneOverTheCatalogueTwoSeconds) {
+  // Catalogue B3 / 1.3: CutIn's 2 s lane change is 2 s x the car's own speed long (it comes off
+  // its synchronised approach at that speed) and is driven at 80 % of the ego's speed.
+  constexpr double kEgoSpeed = 15.0;
+  for (const char* file :
+       {"bench2drive220/HighwayCutIn_1.yaml", "bench2drive220/HighwayCutIn_3.yaml"}) {
+    ScenarioRun run(kSuites / file);
+    std::vector<double> times, distances, speeds;
+    for (int i = 0; i < 40 * 20 && !run.episode().ended(); ++i) {
+      run.Drive(kEgoSpeed, kTickSeconds);
+      const auto* merger = run.episode().FindActor("merger");
+      if (!merger || !merger->visible) continue;
+      times.push_back(static_cast<double>(i + 1) * kTickSeconds);
+      distances.push_back(DistanceToRoute(run.route(), merger->pose.position));
+      speeds.push_back(Norm(merger->velocity));
+    }
+    // The lane change starts from the same-lane leg: the last tick its distance from the ego's
+    // lane held still before it fell to zero.
+    size_t plateau = 0;
+    for (size_t k = 1; k < distances.size() && distances[k] > 0.05; ++k) {
+      if (std::fabs(distances[k] - distances[k - 1]) < 1e-3 && distances[k] > 1.0) plateau = k;
+    }
+    ASSERT_GT(plateau, 1u) << file;
+    const double d0 = distances[plateau];
+    size_t start = plateau;  // its first tick: the approach's last, at the synchronised speed
+    while (start > 0 && std::fabs(distances[start] - distances[start - 1]) < 1e-3) --start;
+    const double own_speed = speeds[start];
+    double t10 = -1.0, t90 = -1.0;  // 10 % and 90 % of the way across
+    for (size_t k = plateau; k < distances.size(); ++k) {
+      if (t10 < 0.0 && distances[k] <= 0.9 * d0) t10 = times[k];
+      if (t90 < 0.0 && distances[k] <= 0.1 * d0) t90 = times[k];
+    }
+    ASSERT_GT(t90, t10) << file;
+    // A smooth step spends 61 % of its time between 10 % and 90 %.
+    const double change = (t90 - t10) / 0.608;
+    const double expected = 2.0 * own_speed / (0.8 * kEgoSpeed);
+    EXPECT_NEAR(change, expected, 0.15 * expected)
+        << file << ": own speed " << own_speed << " m/s, across " << d0 << " m";
+    EXPECT_GT(change, 1.2) << file;  // not the sub-second swerve of the old engine
+  }
 }
 
 }  // namespace

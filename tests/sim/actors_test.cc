@@ -293,6 +293,100 @@ TEST(ControllersTest, BasicAgentStopsAtARedLightAndConstantVelocityIgnoresIt) {
   EXPECT_NEAR(world.FindActor(runner)->pose.position.x, -100.0 + 160.0, 1e-6);
 }
 
+TEST(ControllersTest, CutInFromStandstillSwervesOverItsMinimumAndThenDrivesOn) {
+  // From standstill CARLA's legs are 0.1 m; here the change takes min_change_length (3 m), then
+  // the follow-up: then_distance m along the new lane at then_speed before it is finished.
+  World world(StraightRoad(20.0));
+  const Pose2 start{{100.0, kLane1}, 0.0};
+  const ActorId car = world.AddActor(ActorSpec::Of(ActorSubtype::kCar, start, "parked"));
+  world.Step(kHold);
+  CutInParams params;
+  params.actor = car;
+  params.to_lane = Lane(kLane0);  // from its own position: the target lane shifted to it
+  params.target_speed = 5.0;
+  params.change_time = 3.0;
+  params.acceleration = 0.0;  // at once
+  params.then_speed = 8.0;
+  params.then_distance = 20.0;
+  Controller& cut_in = world.AddController(MakeCutIn(params));
+  double across_at = -1.0;  // x where it is in the new lane
+  int tick = 0;
+  for (; tick < 400 && !cut_in.finished(); ++tick) {
+    world.Step(kHold);
+    const ActorView* view = world.FindActor(car);
+    if (across_at < 0.0 && std::fabs(view->pose.position.y - kLane0) < 1e-6) {
+      across_at = view->pose.position.x;
+    }
+  }
+  ASSERT_TRUE(cut_in.finished());
+  const ActorView* view = world.FindActor(car);
+  EXPECT_NEAR(across_at - start.position.x, 0.1 + 3.0 + 0.1, 5.0 * kTickSeconds + 1e-6);
+  EXPECT_NEAR(view->pose.position.x - across_at, 20.0, 8.0 * kTickSeconds + 0.5);
+  EXPECT_NEAR(Norm(view->velocity), 8.0, 1e-9);
+}
+
+TEST(ControllersTest, SyncArrivalCoastsAtItsLastSpeedOnceWithinItsEndDistance) {
+  World world(StraightRoad(20.0, 10.0));
+  const ActorId car =
+      world.AddActor(ActorSpec::Of(ActorSubtype::kCar, Pose2{{60.0, kLane1}, 0.0}, "sync"));
+  SyncArrivalParams params;
+  params.actor = car;
+  params.path = Lane(kLane1, 60.0, 300.0);
+  params.actor_target = {160.0, kLane1};
+  params.ego_target = {160.0, kLane0};
+  params.end_distance = 10.0;
+  Controller& sync = world.AddController(MakeSyncArrival(params));
+  const VehicleControl cruise{.throttle = 0.3};
+  for (int tick = 0; tick < 400 && !sync.finished(); ++tick) world.Step(cruise);
+  ASSERT_TRUE(sync.finished());
+  world.Step(cruise);
+  const double speed = Norm(world.FindActor(car)->velocity);
+  EXPECT_GT(speed, 1.0);  // not stopped where the synchronisation ended
+  const double x = world.FindActor(car)->pose.position.x;
+  world.Step(cruise);
+  EXPECT_NEAR(world.FindActor(car)->pose.position.x - x, speed * kTickSeconds, 1e-9);
+}
+
+TEST(ControllersTest, AgentsBrakeForVehiclesButNotForPropsOrWalkers) {
+  // CARLA's agents detect vehicles only: a cone or a walker in the path is no obstacle.
+  World world(StraightRoad(20.0));
+  world.AddActor(ActorSpec::Of(ActorSubtype::kCone, Pose2{{150.0, kLane1}, 0.0}, "cone"));
+  const ActorId car =
+      world.AddActor(ActorSpec::Of(ActorSubtype::kCar, Pose2{{100.0, kLane1}, 0.0}, "agent"));
+  BasicAgentParams agent;
+  agent.actor = car;
+  agent.path = Lane(kLane1, 0.0, 400.0);
+  agent.target_speed = 8.0;
+  agent.force_speed = true;
+  world.AddController(MakeBasicAgent(agent));
+  for (int tick = 0; tick < 200; ++tick) world.Step(kHold);
+  EXPECT_NEAR(world.FindActor(car)->pose.position.x, 100.0 + 80.0, 1e-6);  // through the cone
+
+  const ActorId blocker =
+      world.AddActor(ActorSpec::Of(ActorSubtype::kCar, Pose2{{230.0, kLane1}, 0.0}, "blocker"));
+  for (int tick = 0; tick < 200; ++tick) world.Step(kHold);
+  const ActorView* view = world.FindActor(car);
+  EXPECT_LT(Norm(view->velocity), 1e-9);  // stopped for the car
+  EXPECT_LT(view->pose.position.x + 0.5 * view->length,
+            world.FindActor(blocker)->pose.position.x - 0.5 * view->length);
+}
+
+TEST(ControllersTest, AdaptiveConstantVelocityDrivesAtTheEgoSpeedPlusItsMargin) {
+  World world(StraightRoad(300.0, 10.0));
+  const ActorId ev = world.AddActor(
+      ActorSpec::Of(ActorSubtype::kEmergency, Pose2{{40.0, kLane1}, 0.0}, "ambulance"));
+  BasicAgentParams agent;
+  agent.actor = ev;
+  agent.path = Lane(kLane1);
+  agent.speed_over_ego = 25.0;
+  agent.force_speed = true;
+  agent.match_leader_speed = true;
+  world.AddController(MakeBasicAgent(agent));
+  const VehicleControl cruise{.throttle = 0.3};
+  for (int tick = 0; tick < 20; ++tick) world.Step(cruise);
+  EXPECT_NEAR(Norm(world.FindActor(ev)->velocity), world.ego().speed() + 25.0, 0.5);
+}
+
 TEST(SignalsTest, FrozenRedHoldsItsStateUntilReleased) {
   WorldParams params;
   params.net_file = kNetDir + "/tls.net.xml";

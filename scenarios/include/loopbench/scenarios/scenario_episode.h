@@ -44,13 +44,16 @@ struct BackgroundHook {
 };
 
 /// What the scenario needs from the simulation. The runner implements it over sim::World;
-/// hooks the world cannot do yet keep their no-op defaults (the scenario still runs, with the
-/// built-in constant-velocity motion for every scripted actor).
+/// hooks the world cannot do yet keep their no-op defaults (the scenario still runs: the engine
+/// moves every scripted actor itself, with sim's controllers, and only tells the world where).
 class ScenarioWorld {
  public:
   virtual ~ScenarioWorld() = default;
   /// Adds a scripted actor at its pose; the scenario moves it every tick with Move.
   virtual ActorId Spawn(const ActorSpawn& spawn) = 0;
+  /// Contacts of the ego that began during the world's last step (an ActorFlow stops ignoring
+  /// vehicles once one of its cars has collided). None by default.
+  virtual const std::vector<ContactEvent>& NewContacts() const;
   virtual void Move(ActorId id, const Pose2& pose, Vec2 velocity) = 0;
   virtual void Remove(ActorId id) = 0;
   /// Forces a signal link to `state` until ReleaseSignals.
@@ -119,6 +122,8 @@ class ScenarioEpisode {
   /// Spawns the actors that exist from tick 0 and applies the scenario's background hooks.
   void Start(ScenarioWorld& world);
   /// One tick, after the world stepped: fires triggers, advances behaviours, moves actors.
+  /// `actors` are the world's (the scenario's own actors among them are ignored: the engine
+  /// knows where it put them); actors that brake for vehicles see the others.
   ScenarioTickResult Tick(loopbench::Tick tick, const EgoState& ego,
                           const std::vector<ActorView>& actors);
 

@@ -3,11 +3,14 @@
 // Scripted-actor controllers: the CARLA / scenario_runner behaviours Bench2Drive's scenarios use
 // (reference/scenario-catalogue.md 1.3), over lane geometry given as polylines so that sim needs
 // no route planner. Every speed here is in m/s; the catalogue's km/h values are converted by the
-// caller (v_ms = v_kmh / 3.6).
+// caller (v_ms = v_kmh / 3.6). They are pure per-tick steppers over a ControllerContext: the
+// World is one context, the scenario engine (scenarios/) another, so both move actors the same
+// way.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,29 +100,41 @@ class Controller {
 
 /// Vehicle detection and car following shared by BasicAgent-like controllers.
 struct Detection {
-  bool ignore_vehicles{false};  ///< Also ignores pedestrians and props, as CARLA's does.
+  bool ignore_vehicles{false};  ///< Pedestrians and props never count (as in CARLA's agents).
   bool ignore_lights{false};
   /// Brakes for an obstacle in its path within base_vehicle_threshold + ratio * v[m/s] metres
   /// (CARLA: base_vehicle_threshold 5 m, detection_speed_ratio 1).
   double base_vehicle_threshold{5.0};
   double detection_speed_ratio{1.0};
+  /// m: an obstacle counts only with its centre this close to the path (the actor's lane, not
+  /// its offset line), as CARLA's same-lane test (half a 3.5 m lane).
+  double lane_half_width{1.75};
 };
 
 /// BasicAgent (carla PythonAPI/agents/navigation/basic_agent.py): follows `path` at
 /// `target_speed`, emergency-brakes (brake 0.5) for an obstacle in its path and for red or yellow
-/// lights at `stops`, ignores stop signs. Stops at the path's end.
+/// lights at `stops`, ignores stop signs. Stops at the path's end (finished() from then on).
 struct BasicAgentParams {
   ActorId actor;
   Path path;
   double target_speed{20.0 / 3.6};  ///< m/s (CARLA's default 20 km/h).
+  /// AdaptiveConstantVelocityAgent (YieldToEmergencyVehicle): when set, the target speed is the
+  /// ego's speed plus this many m/s, every tick (catalogue B5: +25 m/s).
+  std::optional<double> speed_over_ego;
   Detection detection;
   double lateral_offset{0.0};  ///< m, positive to the left (CARLA's offset: positive right).
+  /// When set, the offset blends smoothly from lateral_offset to this over the first
+  /// lateral_change_length m from where the actor starts on the path.
+  std::optional<double> lateral_offset_end;
+  double lateral_change_length{8.0};  ///< m.
   std::vector<PathStop> stops;
   double acceleration{3.0};  ///< m/s^2 when speeding up.
   double deceleration{4.0};  ///< m/s^2 of its emergency brake (brake 0.5).
   bool force_speed{false};   ///< Infinite acceleration (ConstantVelocityAgent).
   /// ConstantVelocityAgent: match a detected leader's speed instead of braking to a stop.
   bool match_leader_speed{false};
+  /// s after which it stops where it is and is finished (<= 0: no limit).
+  double duration{0.0};
 };
 std::unique_ptr<Controller> MakeBasicAgent(BasicAgentParams params);
 
@@ -159,7 +174,9 @@ std::unique_ptr<Controller> MakeWalkerRun(ActorId walker, double distance, doubl
 
 /// SyncArrivalWithAgent: each tick the actor's speed along `path` is
 /// dist(actor, actor_target) / (dist(ego, ego_target) / v_ego), so both arrive together
-/// (0 while the ego stands). Finished once the actor is within `end_distance` of its target.
+/// (0 while the ego stands). Finished once the actor is within `end_distance` of its target;
+/// from then on it coasts along the path at its last speed (CARLA leaves the car to its physics),
+/// so that a behaviour that follows (a cut-in) starts from a moving car.
 struct SyncArrivalParams {
   ActorId actor;
   Path path;
@@ -171,19 +188,29 @@ struct SyncArrivalParams {
 std::unique_ptr<Controller> MakeSyncArrival(SyncArrivalParams params);
 
 /// CutIn: one lane change from `from_lane` to `to_lane` at `speed_percentage` % of the ego's
-/// speed when it starts. The manoeuvre covers same_lane_time, change_time and other_lane_time
-/// seconds at the actor's own speed at the start (each leg at least 0.1 m), so from standstill it
-/// is almost instantaneous. Afterwards the actor keeps to_lane at that speed (finished() is
-/// true) until to_lane ends.
+/// speed when it starts (or at `target_speed`). The manoeuvre covers same_lane_time, change_time
+/// and other_lane_time seconds at the actor's own speed at the start (catalogue 1.3: path lengths
+/// = time x its own current speed), so a car moving at the target speed changes lane in about
+/// change_time s (HighwayCutIn: 2 s) and one from standstill in min_change_length m. Then, when
+/// then_speed > 0, it goes on along to_lane at then_speed for then_distance m. Afterwards the
+/// actor keeps to_lane at its speed (finished() is true) until to_lane ends.
 struct CutInParams {
   ActorId actor;
+  /// The lane it leaves; empty (default): to_lane shifted sideways to where the actor starts.
   Path from_lane;
   Path to_lane;
   double speed_percentage{100.0};
-  double same_lane_time{0.0};   ///< s.
-  double change_time{2.0};      ///< s.
-  double other_lane_time{0.0};  ///< s.
-  double acceleration{3.0};     ///< m/s^2 towards the new speed.
+  std::optional<double> target_speed;  ///< m/s; replaces speed_percentage when set.
+  double same_lane_time{0.0};          ///< s.
+  double change_time{2.0};             ///< s.
+  double other_lane_time{0.0};         ///< s.
+  /// m/s^2 towards the new speed; <= 0: at once (ConstantVelocityAgent).
+  double acceleration{3.0};
+  /// m. CARLA's legs are at least 0.1 m, and its vehicle physics spread a change from
+  /// standstill over about a car length; without physics the change takes at least this.
+  double min_change_length{3.0};
+  double then_speed{0.0};     ///< m/s; <= 0: no follow-up.
+  double then_distance{0.0};  ///< m.
 };
 std::unique_ptr<Controller> MakeCutIn(CutInParams params);
 
@@ -206,6 +233,7 @@ struct FlowParams {
   bool constant_until_contact{true};
   Detection detection;
   double lateral_offset{0.0};  ///< m, positive to the left.
+  int max_actors{0};           ///< Spawns at most this many in all (<= 0: no limit).
 };
 std::unique_ptr<Controller> MakeFlow(FlowParams params);
 
