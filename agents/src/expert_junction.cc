@@ -211,6 +211,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     if (track.speed < kMovingSpeed) continue;
     const double reach_out = track.speed * params_.conflict_horizon + 10.0;
     if (Distance(actor.pose.position, ego.pose.position) > params_.conflict_lookahead + reach_out) {
+    if (IsMergePartner(actor.id)) continue;  // joins the ego's lane: expert_merge.cc
       continue;
     }
     // Already in the ego's lane and going its way: a leader or a follower, which the gap

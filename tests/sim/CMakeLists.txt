@@ -40,5 +40,13 @@ loopbench_add_test(sim_world_test
   LABEL integration)
 target_compile_definitions(sim_world_test PRIVATE SIM_TEST_NET_DIR="${SIM_TEST_NET_DIR}")
 add_dependencies(sim_world_test sim_test_nets)
+
+# BackgroundActivity that does not jam the ego's way (junction entries, actors off the road).
+loopbench_add_test(sim_background_jam_test
+  SOURCES background_jam_test.cc
+  DEPS loopbench::sim
+  LABEL integration)
+target_compile_definitions(sim_background_jam_test PRIVATE SIM_TEST_NET_DIR="${SIM_TEST_NET_DIR}")
+add_dependencies(sim_background_jam_test sim_test_nets)
 # `--target sim_test` builds every sim test.
 add_dependencies(sim_test sim_world_test)
