@@ -27,6 +27,13 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   emergency_ = ActorId{};
   standing_since_ = -1.0;
   gap_ = {};
+  merge_joining_.clear();
+  merge_flow_.clear();
+  merge_active_ = false;
+  merge_floor_ = -1e9;
+  merge_gap_front_.reset();
+  merge_keep_speed_ = 0.0;
+  merge_arc_ = 0.0;
 }
 
 VehicleControl ExpertPlanner::Step(const Observation& observation) {
@@ -59,7 +66,8 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     PlanBypass(observation, observation.time - held_since_ >= params_.bypass_hold_time);
   }
   const double speed = ego.forward_speed();
-  double desired_speed = follower_.CurveSpeed(route);
+  double desired_speed = std::min(follower_.CurveSpeed(route, 30.0, 1e9),
+                                  expert::SpanCurveSpeed(route, follower_.index()));
   if (bypass_.offset != 0.0) {
     // Pulling out from close behind the obstacle: slowly, so the car turns within the ramp.
     const bool pulling_out = follower_.index() < bypass_.full_start && emergency_.is_null();
@@ -75,6 +83,9 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   } else {
     standing_since_ = -1.0;
   }
+  const double merge_acceleration = params_.react_to_actors && params_.merge_into_gaps
+                                        ? MergeAcceleration(observation, desired_speed)
+                                        : 1e9;
   Leader leader = FindLeader(observation);
   const auto nearer = [&leader](const Leader& other) {
     if (other.gap < leader.gap) leader = other;
@@ -84,13 +95,18 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   if (params_.yield_to_crossing && params_.react_to_actors) {
     nearer(ConflictLeader(observation, desired_speed));
   }
-  double acceleration = IdmAcceleration(speed, desired_speed, leader);
+  // Keeping ahead of a merging car that will not brake for the ego outranks the curve speed.
+  double acceleration =
+      IdmAcceleration(speed, std::max(desired_speed, merge_keep_speed_), leader);
   // A gap taken across or into other traffic is driven through briskly (expert_junction.cc).
   // Not when something ahead (a leader, a red light) already holds the ego back.
   if (gap_.committed && acceleration > 0.0 && speed < desired_speed - 0.5 &&
       acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1) {
     acceleration = std::max(acceleration, expert::kGoAcceleration);
   }
+  // Merging (expert_merge.cc): the gap chosen among the cars joining the route bounds it.
+  acceleration = std::min(acceleration, merge_acceleration);
+  if (acceleration > -1.0) acceleration = std::max(acceleration, merge_floor_);
   VehicleControl control = AccelerationToControl(acceleration, speed);
   // Hold still firmly once stopped behind something, instead of creeping.
   if (speed < 0.3 && acceleration < 0.0) control.brake = 1.0;
@@ -116,6 +132,10 @@ ExpertPlanner::Leader ExpertPlanner::FindLeader(const Observation& observation) 
   if (params_.react_to_actors && observation.actors != nullptr) {
     for (const ActorView& actor : *observation.actors) {
       if (Distance(actor.pose.position, ego.pose.position) > params_.horizon + 10.0) continue;
+      if (IsMergePartner(actor.id) || InMergeFlow(actor.id)) continue;  // expert_merge.cc
+      // Behind the ego's centre, it is no leader however fast it comes (its predicted place may
+      // be ahead): a follower, or a car passing beside.
+      if (ego.pose.ToLocal(actor.pose.position).x < 0.0) continue;
       const Vec2 predicted = actor.pose.position + actor.velocity * params_.prediction_time;
       const double reach = params_.corridor_half_width + actor.width / 2.0;
       double arc = 0.0;

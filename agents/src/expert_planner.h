@@ -3,12 +3,14 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "loopbench/agents/planner.h"
 
 #include "expert_gap.h"
+#include "expert_merge.h"
 #include "route_following.h"
 
 namespace loopbench::agents {
@@ -43,6 +45,8 @@ struct ExpertParams {
   bool slow_when_occluded{true};  ///< Cap the speed where trucks hide a junction ahead.
   bool yield_to_emergency{true};  ///< Move over a lane for emergency vehicles from behind.
   double lane_width{3.5};         ///< m: the sideways move to the next lane.
+  /// Merge into reachable gaps of vehicles joining the route (expert_merge.cc).
+  bool merge_into_gaps{true};
 };
 
 /// The privileged rule-based planner: follows the route by pure pursuit, keeps an IDM gap to
@@ -105,6 +109,17 @@ class ExpertPlanner final : public Planner {
   /// Arc length (m) of the ego's centre along the route.
   double EgoArc(const Observation& observation) const;
 
+  // expert_merge.cc
+  /// Merging along the road: the acceleration (m/s^2) that slots the ego into a reachable gap
+  /// of the vehicles whose paths join its route ahead (or waits before the merge point), with a
+  /// short headway while a flow car that does not brake for it follows close; 1e9 when there is
+  /// no merge. Sets merge_joining_, merge_flow_, merge_active_ and merge_floor_.
+  double MergeAcceleration(const Observation& observation, double desired_speed);
+  /// Whether `id` joins the route ahead and the merge handles it (not the crossing logic).
+  bool IsMergePartner(ActorId id) const;
+  /// Whether `id` is one of the cars of an active merge (not the ordinary gap keeping).
+  bool InMergeFlow(ActorId id) const;
+
   ExpertParams params_;
   RouteFollower follower_;
   LateralProfile bypass_;    ///< Active sideways shift; offset 0 when none.
@@ -123,6 +138,13 @@ class ExpertPlanner final : public Planner {
   std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
   double standing_since_{-1.0};          ///< s since the ego stands still; < 0 when moving.
   expert::GapState gap_;                 ///< Gap acceptance (expert_junction.cc).
+  std::vector<ActorId> merge_joining_;   ///< Vehicles joining the route ahead (expert_merge.cc).
+  std::vector<ActorId> merge_flow_;      ///< All cars of the active merge, front first.
+  bool merge_active_{false};
+  double merge_floor_{-1e9};             ///< m/s^2 the ego keeps at least while merging ahead.
+  double merge_keep_speed_{0.0};         ///< m/s to keep ahead of a car that will not brake.
+  double merge_arc_{0.0};                ///< m of arc where the merge's first join is.
+  std::optional<ActorId> merge_gap_front_;  ///< Front car of the gap chosen last tick.
 };
 
 }  // namespace loopbench::agents

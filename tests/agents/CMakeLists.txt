@@ -44,6 +44,11 @@ loopbench_add_test(agents_expert_bypass_test SOURCES expert_bypass_test.cc
   DEPS loopbench::agents LABEL unit)
 target_include_directories(agents_expert_bypass_test PRIVATE ${CMAKE_SOURCE_DIR}/agents/src)
 
+# The expert's merging (on-ramp into a flow, a car cutting in) in closed loop.
+loopbench_add_test(agents_expert_merge_test SOURCES expert_merge_test.cc
+  DEPS loopbench::agents LABEL unit)
+target_include_directories(agents_expert_merge_test PRIVATE ${CMAKE_SOURCE_DIR}/agents/src)
+
 loopbench_add_test(agents_integration_test SOURCES ways_in_integration_test.cc
   DEPS loopbench::runner loopbench::agents loopbench::scenarios loopbench::metrics
   LABEL integration)

@@ -1,0 +1,218 @@
+// SPDX-FileCopyrightText: 2026 The loopbench authors
+// SPDX-License-Identifier: Apache-2.0
+// The expert's merging in closed loop on synthetic scenes: an on-ramp joining a lane that
+// carries a flow of cars which keep their speed and never yield (Bench2Drive's ActorFlow), and
+// a car cutting into the ego's lane. The ego moves along its route by a simple longitudinal
+// model of its own, so what is asserted is what happens on the road: whether the ego gets in
+// and whether it touches a car (footprints tested as oriented rectangles).
+#include "expert_merge.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "expert_planner.h"
+
+namespace loopbench::agents {
+namespace {
+
+constexpr double kDt = 0.05;          // s per tick, as the runner's 20 Hz
+constexpr double kCarLength = 4.5;    // m
+constexpr double kCarWidth = 1.9;     // m
+constexpr double kTopAccel = 3.5;     // m/s^2 at full throttle from rest
+constexpr double kFullBraking = 8.0;  // m/s^2 at full brake
+constexpr double kRampLength = 60.0;  // m of x over which the ramp comes up to the lane
+constexpr double kRampOffset = 15.0;  // m the ramp starts to the right of the lane
+
+/// Whether two rectangles (centre, heading, length, width) overlap (separating axes).
+bool Overlap(const Pose2& a, double a_length, double a_width, const Pose2& b, double b_length,
+             double b_width) {
+  const std::array<Vec2, 4> axes{a.Forward(), a.Left(), b.Forward(), b.Left()};
+  const Vec2 d = b.position - a.position;
+  for (const Vec2& axis : axes) {
+    const double ra = std::abs(Dot(a.Forward(), axis)) * a_length / 2.0 +
+                      std::abs(Dot(a.Left(), axis)) * a_width / 2.0;
+    const double rb = std::abs(Dot(b.Forward(), axis)) * b_length / 2.0 +
+                      std::abs(Dot(b.Left(), axis)) * b_width / 2.0;
+    if (std::abs(Dot(d, axis)) > ra + rb) return false;
+  }
+  return true;
+}
+
+/// A route along +x at y = 0, from x = -50 to 400; with `ramp`, its first part is an on-ramp
+/// coming up from y = -kRampOffset (y = -offset (1 - x / kRampLength)^2, tangent to the lane
+/// where it joins).
+DenseRoute MakeRoute(bool ramp) {
+  DenseRoute route;
+  std::vector<Vec2> line;
+  for (double x = ramp ? 0.0 : -50.0; x <= 400.0; x += 0.5) {
+    const double u = std::max(1.0 - x / kRampLength, 0.0);
+    line.push_back({x, ramp ? -kRampOffset * u * u : 0.0});
+  }
+  for (size_t i = 0; i < line.size(); ++i) {
+    const Vec2 d = line[std::min(i + 1, line.size() - 1)] - line[i == 0 ? 0 : i - 1];
+    route.points.push_back({{line[i], std::atan2(d.y, d.x)}, RoadOption::kLaneFollow, false, 25.0});
+  }
+  return route;
+}
+
+struct Outcome {
+  bool collided{false};
+  double max_front_x{-1e9};  ///< m: the furthest x the ego's front bumper reached.
+  double end_x{0.0};         ///< m: x of the ego's centre at the end.
+  double min_speed{1e9};     ///< m/s over the run.
+};
+
+/// The other cars at time t (s).
+using Traffic = std::function<std::vector<ActorView>(double t)>;
+
+/// Runs the expert for `duration` s along `route` from arc `start` m at `speed` m/s among
+/// `traffic`.
+Outcome RunMerge(const DenseRoute& route, const Traffic& traffic, double start, double speed,
+                 double duration, const ExpertParams& params = {}) {
+  std::vector<double> arc(route.points.size(), 0.0);
+  for (size_t i = 1; i < arc.size(); ++i) {
+    arc[i] =
+        arc[i - 1] + Distance(route.points[i - 1].pose.position, route.points[i].pose.position);
+  }
+  const auto pose_at = [&](double s) {
+    const size_t i = std::min<size_t>(
+        static_cast<size_t>(std::lower_bound(arc.begin(), arc.end(), s) - arc.begin()),
+        arc.size() - 1);
+    return route.points[i].pose;
+  };
+  std::vector<ActorView> actors;
+  std::vector<StopLine> stop_lines;
+  std::vector<SignalState> signals;
+  Observation observation;
+  observation.dense_route = &route;
+  observation.actors = &actors;
+  observation.stop_lines = &stop_lines;
+  observation.signals = &signals;
+  ExpertPlanner expert(params);
+  expert.Reset(0);
+  double s = start;
+  double v = speed;
+  Outcome outcome;
+  for (int tick = 0; tick * kDt < duration; ++tick) {
+    const double t = tick * kDt;
+    actors = traffic(t);
+    const Pose2 pose = pose_at(s);
+    for (const ActorView& car : actors) {
+      if (Overlap(pose, observation.ego.length, observation.ego.width, car.pose, car.length,
+                  car.width)) {
+        outcome.collided = true;
+      }
+    }
+    observation.tick = tick;
+    observation.time = t;
+    observation.ego.pose = pose;
+    observation.ego.velocity = pose.Forward() * v;
+    const VehicleControl control = expert.Step(observation);
+    double a =
+        control.throttle * kTopAccel * std::max(0.2, 1.0 - v / 40.0) - control.brake * kFullBraking;
+    if (v > 0.0) a -= 0.15 + 0.0025 * v * v;
+    v = std::max(v + a * kDt, 0.0);
+    s += v * kDt;
+    outcome.max_front_x =
+        std::max(outcome.max_front_x, pose.ToWorld({observation.ego.length / 2.0, 0.0}).x);
+    outcome.min_speed = std::min(outcome.min_speed, v);
+  }
+  outcome.end_x = pose_at(s).position.x;
+  return outcome;
+}
+
+ActorView Car(std::uint32_t id, Vec2 position, double heading, double speed) {
+  ActorView car;
+  car.id = ActorId{id};
+  car.pose = {position, heading};
+  car.velocity = Vec2{std::cos(heading), std::sin(heading)} * speed;
+  car.length = kCarLength;
+  car.width = kCarWidth;
+  return car;
+}
+
+/// A flow along y = 0 at `speed` m/s, cars `spacing` m apart (centres), one at x = `phase` m
+/// at t = 0, every car in x in [-150, 400].
+Traffic Flow(double speed, double spacing, double phase) {
+  return [=](double t) {
+    std::vector<ActorView> cars;
+    for (int k = -20; k < 200; ++k) {
+      const double x = phase - k * spacing + speed * t;
+      if (x < -150.0 || x > 400.0) continue;
+      cars.push_back(Car(static_cast<std::uint32_t>(k + 100), {x, 0.0}, 0.0, speed));
+    }
+    return cars;
+  };
+}
+
+// Cars 32 m apart at 10 m/s leave gaps of 27.5 m: room for the ego with a short headway
+// either side. The ego comes up the ramp, matches their speed and slots in without touching
+// one. (Without the merge the expert takes the flow for crossing traffic that never leaves a
+// long enough hole, and waits at the end of the ramp for good.)
+TEST(ExpertMerge, MergesIntoAGapThatExists) {
+  const Outcome outcome = RunMerge(MakeRoute(true), Flow(10.0, 32.0, 20.0), 0.0, 8.0, 40.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_GT(outcome.end_x, 200.0) << "did not get into the lane";
+}
+
+// Cars 9 m apart (4.5 m between bumpers, less than the ego's length): there is no gap. The
+// ego must wait on the ramp before the lane and touch nothing.
+TEST(ExpertMerge, DoesNotMergeIntoAGapThatDoesNotExist) {
+  const Outcome outcome = RunMerge(MakeRoute(true), Flow(8.0, 9.0, 20.0), 0.0, 8.0, 30.0);
+  EXPECT_FALSE(outcome.collided);
+  // Where the ramp's edge meets the lane's: |y| of the ramp < the two half widths.
+  EXPECT_LT(outcome.max_front_x, 40.0) << "went into the lane";
+}
+
+// A car in the lane to the right, its centre 10 m ahead of the ego's, slower (80 % of the
+// ego's speed, as HighwayCutIn's), moves into the ego's lane over 1.5 s. The ego lets it in:
+// it slows below the car's speed and never touches it.
+TEST(ExpertMerge, LetsACutInCarInWithoutContact) {
+  constexpr double kEgoSpeed = 14.0;
+  constexpr double kCarSpeed = 0.8 * kEgoSpeed;
+  constexpr double kStart = 0.5;   // s in its lane
+  constexpr double kChange = 1.5;  // s of lane change
+  constexpr double kLane = 3.5;    // m
+  constexpr double kAhead = 10.0;  // m of its centre ahead of the ego's at the start
+  const Traffic cut_in = [=](double t) {
+    const double x = kAhead + kCarSpeed * t;
+    double y = -kLane;
+    double heading = 0.0;
+    if (t > kStart) {
+      const double f = std::min((t - kStart) / kChange, 1.0);
+      y = -kLane * (1.0 - f);
+      if (f < 1.0) heading = std::atan2(kLane / kChange, kCarSpeed);
+    }
+    return std::vector<ActorView>{Car(7, {x, y}, heading, kCarSpeed)};
+  };
+  const Outcome outcome = RunMerge(MakeRoute(false), cut_in, 50.0, kEgoSpeed, 12.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_LT(outcome.min_speed, kCarSpeed);
+}
+
+// The gap choice itself: with a car closing behind at the merge point too soon for the ego to
+// get up to speed in front of it, the ego takes the gap behind that car.
+TEST(ExpertMerge, ChoosesTheGapBehindACarItCannotBeatToTheMergePoint) {
+  expert::MergeSituation situation;
+  situation.ego_arc = 0.0;
+  situation.ego_speed = 2.0;
+  situation.merge_arc = 20.0;
+  situation.top_speed = 20.0;
+  std::vector<expert::FlowCar> cars;
+  cars.push_back({ActorId{1}, 60.0, 15.0, 4.5});  // far ahead
+  cars.push_back({ActorId{2}, 5.0, 15.0, 4.5});   // reaches the merge point in 1 s
+  const expert::MergeGap gap = expert::ChooseGap(cars, situation);
+  EXPECT_EQ(gap.front, ActorId{2});
+  EXPECT_TRUE(gap.rear.is_null());
+  // Far enough back, the same car leaves time to get in ahead of it.
+  cars[1].arc = -120.0;
+  EXPECT_EQ(expert::ChooseGap(cars, situation).front, ActorId{1});
+}
+
+}  // namespace
+}  // namespace loopbench::agents
