@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,14 @@ using detail::CameraView;
 using detail::InView;
 using detail::kNearPlane;
 using detail::Mat4;
+
+// Squared distance from the eye to the nearest point of the box, m^2.
+double NearestDistance2(const CameraView& view, const detail::Bounds& b) {
+  const double dx = std::max({b.min[0] - view.eye.x, 0.0, view.eye.x - b.max[0]});
+  const double dy = std::max({b.min[1] - view.eye.y, 0.0, view.eye.y - b.max[1]});
+  const double dz = std::max({b.min[2] - view.eye.z, 0.0, view.eye.z - b.max[2]});
+  return dx * dx + dy * dy + dz * dz;
+}
 
 double CentreDistance2(const CameraView& view, const detail::Bounds& b) {
   const double dx = 0.5 * (b.min[0] + b.max[0]) - view.eye.x;
@@ -279,6 +288,9 @@ struct CameraRenderer::Impl {
   OcclusionMap occlusion;
   std::size_t drawn_vertices{0};  ///< by the last Render
   std::vector<std::pair<double, const detail::DrawRange*>> visible;
+  /// Per camera: beyond these distances (m) a detail::kThinSize / kSmallSize feature is less
+  /// than a pixel across.
+  double thin_reach{0.0}, small_reach{0.0};
   /// Set only during RenderInto: where camera c's colour goes instead of CameraImage::bgra.
   std::span<const std::span<std::byte>> colour_targets;
   std::vector<GLint> firsts;
@@ -361,10 +373,21 @@ struct CameraRenderer::Impl {
     firsts.clear();
     counts.clear();
     for (const auto& [distance, range] : visible) {
-      firsts.push_back(static_cast<GLint>(range->first));
-      counts.push_back(static_cast<GLsizei>(range->count));
-      drawn_vertices += range->count;
+      // Levels of detail: a tile's thin and small features are left out where even its
+      // nearest point is so far that they would be narrower than a pixel.
+      const double reach2 = NearestDistance2(view, range->bounds);
+      std::size_t skip = 0;
+      if (reach2 > small_reach * small_reach) {
+        skip = range->thin + range->small;
+      } else if (reach2 > thin_reach * thin_reach) {
+        skip = range->thin;
+      }
+      if (skip == range->count) continue;
+      firsts.push_back(static_cast<GLint>(range->first + skip));
+      counts.push_back(static_cast<GLsizei>(range->count - skip));
+      drawn_vertices += range->count - skip;
     }
+    if (firsts.empty()) return;
     glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(),
                       static_cast<GLsizei>(firsts.size()));
   }
@@ -594,6 +617,10 @@ void CameraRenderer::Render(const SceneSnapshot& snapshot, const std::vector<Cam
     glViewport(0, 0, camera.width, camera.height);
     glScissor(0, 0, camera.width, camera.height);
     m.SetView(view, camera.semantic);
+    const double focal =
+        camera.width / (2.0 * std::tan(0.5 * camera.fov * std::numbers::pi / 180.0));
+    m.thin_reach = focal * detail::kThinSize;  // 1 px
+    m.small_reach = focal * detail::kSmallSize;
     const float sky_id = static_cast<float>(SemanticClass::kSky) / 255.0f;
     glClearColor(light.fog_colour[2], light.fog_colour[1], light.fog_colour[0],
                  camera.semantic ? sky_id : 1.0f);
@@ -679,7 +706,7 @@ void CameraRenderer::RenderFlatLayer(const std::vector<CameraSpec>& rig,
     for (const auto& c : corners) {
       quad.push_back({c[0], c[1], 0.0f, 0.0f, 0.0f, 1.0f, 120, 140, 160,
                       static_cast<std::uint8_t>(detail::Shading::kSky),
-                      static_cast<std::uint8_t>(SemanticClass::kSky), 0, 0, 0});
+                      static_cast<std::uint8_t>(SemanticClass::kSky), detail::Detail::kAny, 0, 0});
     }
     m.flat_buffer = detail::MakeVertexBuffer(detail::VertexAttributes::kAll);
     detail::Upload(m.flat_buffer, quad, GL_STATIC_DRAW);

@@ -273,7 +273,7 @@ void BuildSky(const WeatherParameters& weather, Point3 centre, std::vector<Verte
                    static_cast<float>(centre.y + kRadius * std::cos(e) * std::sin(a)),
                    static_cast<float>(centre.z + kRadius * std::sin(e)), 0.0f, 0.0f, 1.0f,
                    byte(c[0]), byte(c[1]), byte(c[2]), static_cast<std::uint8_t>(Shading::kSky),
-                   static_cast<std::uint8_t>(SemanticClass::kSky), 0, 0, 0});
+                   static_cast<std::uint8_t>(SemanticClass::kSky), Detail::kAny, 0, 0});
   };
   for (std::size_t r = 1; r < std::size(rings); ++r) {
     const double e0 = rings[r - 1];

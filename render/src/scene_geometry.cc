@@ -293,7 +293,7 @@ class StaticBuilder {
         const double half = 0.5 * lane.width;
         mesh.SetMaterial(kSidewalkGrey, SemanticClass::kSidewalk);
         mesh.Ribbon(line, half, -half, kKerbHeight);
-        mesh.SetMaterial(kKerbGrey, SemanticClass::kSidewalk);
+        mesh.SetMaterial(kKerbGrey, SemanticClass::kSidewalk, Shading::kLit, Detail::kThin);
         mesh.Curtain(line, half, 0.0, kKerbHeight);
         mesh.Curtain(line, -half, 0.0, kKerbHeight);
       } else if (lane.walking_area && lane.shape.size() >= 3) {
@@ -303,7 +303,7 @@ class StaticBuilder {
         mesh.Polygon(outline, kKerbHeight);
         // Counter-clockwise outline: the outside is to the right of each edge.
         outline.push_back(outline.front());
-        mesh.SetMaterial(kKerbGrey, SemanticClass::kSidewalk);
+        mesh.SetMaterial(kKerbGrey, SemanticClass::kSidewalk, Shading::kLit, Detail::kThin);
         mesh.Curtain(outline, 0.0, 0.0, kKerbHeight);
       }
     }
@@ -443,7 +443,8 @@ class StaticBuilder {
           occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
         }
         occluders_.push_back(occluder);
-        mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding);
+        mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding, Shading::kLit,
+                         Detail::kSmall);
         mesh.Box(footprint.pose, frontage - 0.6, depth - 0.6, height, height + 0.4);
         Windows(footprint, floors);
       }
@@ -505,7 +506,7 @@ class StaticBuilder {
           const Pose2 trunk{at.ToWorld({0.0, -(half - 0.45)}), at.heading};
           const double height = random_.Uniform(4.5, 7.0);
           const double crown = random_.Uniform(2.2, 3.2);
-          mesh.SetMaterial({85, 65, 45}, SemanticClass::kVegetation);
+          mesh.SetMaterial({85, 65, 45}, SemanticClass::kVegetation, Shading::kLit, Detail::kSmall);
           mesh.Box(trunk, 0.3, 0.3, kKerbHeight, height - crown + 0.3);
           const Rgb leaves = Pick(random_, {{60, 100, 45}, {75, 115, 50}, {55, 90, 50}});
           mesh.SetMaterial(leaves, SemanticClass::kVegetation);
@@ -581,20 +582,37 @@ class StaticBuilder {
     StaticScene scene;
     scene.occluders = occluders_;
     scene.ground = ground_;
-    long current_x = 0, current_y = 0;
-    bool open = false;
-    for (const auto& [key, vertices] : buckets) {
-      if (key.layer == kDetail || key.layer == kLight) continue;
-      if (!open || key.tx != current_x || key.ty != current_y) {
-        scene.tiles.push_back({scene.vertices.size(), 0, {}});
-        current_x = key.tx;
-        current_y = key.ty;
-        open = true;
+    // Each tile: its thin features, then its small ones, then the rest, layers in order within
+    // each (painted lines are all thin).
+    auto detail_of = [](const Key& key, const Vertex& v) {
+      return key.layer == kMarkings ? Detail::kThin : v.detail;
+    };
+    for (auto first = buckets.begin(); first != buckets.end();) {
+      auto end = first;
+      while (end != buckets.end() && end->first.tx == first->first.tx &&
+             end->first.ty == first->first.ty) {
+        ++end;
       }
-      DrawRange& tile = scene.tiles.back();
-      for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
-      scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
-      tile.count += vertices.size();
+      DrawRange tile{scene.vertices.size(), 0, {}};
+      for (const Detail detail : {Detail::kThin, Detail::kSmall, Detail::kAny}) {
+        for (auto it = first; it != end; ++it) {
+          const auto& [key, vertices] = *it;
+          if (key.layer == kDetail || key.layer == kLight) continue;
+          for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
+            if (detail_of(key, vertices[i]) != detail) continue;
+            for (std::size_t k = i; k < i + 3; ++k) {
+              scene.vertices.push_back(vertices[k]);
+              scene.vertices.back().detail = detail;
+              tile.bounds.Add(vertices[k].x, vertices[k].y, vertices[k].z);
+            }
+            tile.count += 3;
+            if (detail == Detail::kThin) tile.thin += 3;
+            if (detail == Detail::kSmall) tile.small += 3;
+          }
+        }
+      }
+      if (tile.count > 0) scene.tiles.push_back(tile);
+      first = end;
     }
     for (const auto& [key, vertices] : buckets) {
       if (key.layer != kDetail) continue;
@@ -975,7 +993,7 @@ void MeshBuilder::Emit(const Point3& p, const Point3& n) {
   vertices_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
                        static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z),
                        colour_.r, colour_.g, colour_.b, static_cast<std::uint8_t>(shading_),
-                       static_cast<std::uint8_t>(semantic_), 0, 0, 0});
+                       static_cast<std::uint8_t>(semantic_), detail_, 0, 0});
 }
 
 void MeshBuilder::Triangle(const Point3& a, const Point3& b, const Point3& c) {

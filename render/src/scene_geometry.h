@@ -22,12 +22,24 @@ enum class Shading : std::uint8_t {
   kSky = 255,        ///< Own colour, no fog, drawn at the far plane.
 };
 
+/// How small a static feature is, for levels of detail: a camera leaves out, per tile, the
+/// features that would be narrower than a pixel there.
+enum class Detail : std::uint8_t {
+  kAny = 0,    ///< Always drawn.
+  kThin = 1,   ///< About kThinSize across (painted lines, kerbs).
+  kSmall = 2,  ///< About kSmallSize across (roof caps, tree trunks).
+};
+inline constexpr double kThinSize = 0.15;  ///< m.
+inline constexpr double kSmallSize = 0.3;  ///< m.
+
 /// One vertex as the GL buffers hold it: 32 bytes.
 struct Vertex {
   float x, y, z;
   float nx, ny, nz;
   std::uint8_t r, g, b, shading;
-  std::uint8_t semantic, pad0, pad1, pad2;
+  std::uint8_t semantic;
+  Detail detail;
+  std::uint8_t pad1, pad2;
 };
 static_assert(sizeof(Vertex) == 32);
 
@@ -46,10 +58,12 @@ struct Bounds {
 /// Appends triangles; every primitive takes the colour, class and shading set last.
 class MeshBuilder {
  public:
-  void SetMaterial(Rgb colour, SemanticClass semantic, Shading shading = Shading::kLit) {
+  void SetMaterial(Rgb colour, SemanticClass semantic, Shading shading = Shading::kLit,
+                   Detail detail = Detail::kAny) {
     colour_ = colour;
     semantic_ = semantic;
     shading_ = shading;
+    detail_ = detail;
   }
   void Triangle(const Point3& a, const Point3& b, const Point3& c);
   /// a, b, c, d in order around the quad.
@@ -81,6 +95,7 @@ class MeshBuilder {
   Rgb colour_{200, 200, 200};
   SemanticClass semantic_{SemanticClass::kUnlabeled};
   Shading shading_{Shading::kLit};
+  Detail detail_{Detail::kAny};
 };
 
 /// A contiguous run of vertices and the box around it.
@@ -88,6 +103,10 @@ struct DrawRange {
   std::size_t first{0};
   std::size_t count{0};
   Bounds bounds;
+  /// Static tiles: the range starts with `thin` vertices of Detail::kThin, then `small` of
+  /// Detail::kSmall, so that leaving them out keeps the rest contiguous.
+  std::size_t thin{0};
+  std::size_t small{0};
 };
 
 /// Winds every triangle of vertices[first, end) counter-clockwise seen from the side its

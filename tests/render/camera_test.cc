@@ -448,6 +448,51 @@ TEST(Camera, TheSameSnapshotRendersToIdenticalBytes) {
   }
 }
 
+// Where the ground and the sky dome cover every pixel the colour is not cleared: nothing of an
+// earlier frame may show through. A renderer that cleared to another colour and drew a night
+// scene elsewhere, with colour only, gives the same bytes for a noon frame as a fresh one; a camera
+// 100 m up too (there the ground ends below the dome's rim, 400 m away: its colour must be
+// cleared).
+TEST(Camera, NothingOfAnEarlierFrameShowsThrough) {
+  std::vector<CameraSpec> rig = SmallRig();
+  rig[1].z = 100.0;
+  rig[1].pitch = -15.0;
+  const SceneSnapshot noon = BusyStreet(*Bench2DriveWeather(0));
+  SceneSnapshot elsewhere = BusyStreet(*Bench2DriveWeather(19));
+  elsewhere.ego.pose = {{201.75, 196.0}, 2.5};
+  std::vector<CameraSpec> colour_only = rig;
+  for (CameraSpec& camera : colour_only) camera.semantic = camera.depth = false;
+  CameraRenderer used(Town(), {});
+  (void)used.RenderClearOnly(rig);  // every pixel in another colour
+  (void)used.Render(elsewhere, colour_only);
+  (void)used.Render(elsewhere, rig);
+  const std::vector<CameraImage> after = used.Render(noon, rig);
+  CameraRenderer fresh(Town(), {});
+  const std::vector<CameraImage> first = fresh.Render(noon, rig);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_TRUE(after[i].bgra == first[i].bgra) << first[i].id;
+    EXPECT_TRUE(after[i].semantic == first[i].semantic) << first[i].id;
+    EXPECT_TRUE(after[i].depth == first[i].depth) << first[i].id;
+  }
+}
+
+// The one-layer bound of the benchmarks draws every pixel exactly once, in the quad's colour.
+TEST(Camera, FlatLayerCoversEveryPixelOnce) {
+  std::vector<CameraImage> images;
+  Renderer().RenderFlatLayer(SmallRig(), images);
+  ASSERT_EQ(images.size(), SmallRig().size());
+  for (const CameraImage& image : images) {
+    ASSERT_EQ(image.bgra.size(), 4u * kWidth * kHeight);
+    std::size_t other = 0;
+    for (std::size_t i = 0; i < image.bgra.size(); i += 4) {
+      const bool quad = image.bgra[i] == 160 && image.bgra[i + 1] == 140 &&
+                        image.bgra[i + 2] == 120 && image.bgra[i + 3] == 255;
+      other += quad ? 0 : 1;
+    }
+    EXPECT_EQ(other, 0u) << image.id;
+  }
+}
+
 // Occlusion culling leaves out only what building walls hide: the same pictures, depth and
 // semantics byte for byte as drawing everything in view, with fewer triangles.
 TEST(Camera, OcclusionCullingChangesNoPixelAndDrawsLess) {
