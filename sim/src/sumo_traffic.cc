@@ -27,6 +27,11 @@ constexpr char kDefaultType[] = "DEFAULT_VEHTYPE";
 constexpr double kEgoMinGap = 2.5;
 // Destinations tried before a background vehicle settles for its origin edge alone.
 constexpr int kRouteAttempts = 10;
+// A background car never appears this close to the ego: inserted at "max" speed just behind it,
+// it would arrive before SUMO's car-following has the ego as its leader (DOS_01_18: rear-ended
+// at tick 6).
+constexpr double kEgoSpawnClearance = 40.0;  // m
+constexpr int kSpawnAttempts = 10;
 
 // SUMO angle: degrees clockwise from north. Ours: radians counter-clockwise from east.
 double ToSumoAngle(double heading) {
@@ -296,19 +301,29 @@ void SumoTraffic::SpawnBackground() {
   int alive = 0;
   for (const auto& [id, driven] : driven_) alive += driven.replace_on_arrival ? 1 : 0;
   for (; alive < background_target_; ++alive) {
+    if (!SpawnOneBackground()) break;  // all spots near the ego: try again next tick
+  }
+}
+
+bool SumoTraffic::SpawnOneBackground() {
+  for (int attempt = 0; attempt < kSpawnAttempts; ++attempt) {
     const auto index = random_.UniformInt(0, static_cast<std::int64_t>(origin_edges_.size()) - 1);
     const std::string& origin = origin_edges_[static_cast<std::size_t>(index)];
-    const std::string sumo_id = "lb_bg_" + std::to_string(next_sumo_index_++);
-    const std::string route = "lb_route_" + sumo_id;
-    libsumo::Route::add(route, RandomRoute(origin));
     // Spread along the origin edge (insertion waits if the spot is taken).
     const double lane_length = libsumo::Lane::getLength(LaneOf(origin, 0));
     const double depart_pos = random_.Uniform(std::min(5.0, lane_length), lane_length);
+    const libsumo::TraCIPosition at = libsumo::Simulation::convert2D(origin, depart_pos, 0);
+    if (Distance(Vec2{at.x, at.y}, ego_.pose.position) < kEgoSpawnClearance) continue;
+    const std::string sumo_id = "lb_bg_" + std::to_string(next_sumo_index_++);
+    const std::string route = "lb_route_" + sumo_id;
+    libsumo::Route::add(route, RandomRoute(origin));
     // "max": the fastest safe speed at that spot (a fixed speed may be refused near junctions).
     libsumo::Vehicle::add(sumo_id, route, kDefaultType, "now", "best", std::to_string(depart_pos),
                           "max");
     driven_[allocate_id_()] = Driven{sumo_id, ActorKind::kVehicle, /*replace_on_arrival=*/true};
+    return true;
   }
+  return false;
 }
 
 std::vector<std::string> SumoTraffic::EdgesAlong(const std::vector<Vec2>& points) const {

@@ -174,6 +174,8 @@ class SumoTraffic {
   void AddEgo(const SumoTrafficParams& params);
   void InsertMirrored(Mirrored* mirrored);
   void SpawnBackground();
+  /// Adds one random background car away from the ego; false when every try fell near it.
+  bool SpawnOneBackground();
   std::vector<std::string> RandomRoute(const std::string& origin);
   void PushMirrored(Mirrored& mirrored);
   /// Whether a mirrored actor at `pose` stands in a lane passenger cars use: its centre

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -181,12 +182,35 @@ TEST(WorldTest, BackgroundRadiusChoosesNearbyOrigins) {
   params.background_vehicles = 6;
   params.background_radius = 30.0;  // only the western arm's edges come that close
   World world(params);
-  world.Step(VehicleControl{});
+  // Spots within 40 m of the ego are refused, so a few cars may appear a tick or two later.
+  for (int tick = 0; tick < 10; ++tick) world.Step(VehicleControl{.brake = 1.0});
   ASSERT_EQ(world.actors().size(), 6u);
   for (const ActorView& actor : world.actors()) {
     EXPECT_LT(actor.pose.position.x, -5.0);
     EXPECT_LT(std::abs(actor.pose.position.y), 7.0);
   }
+}
+
+// A car inserted at speed just behind the ego would hit it before SUMO's car-following
+// sees the ego as its leader.
+TEST(WorldTest, BackgroundCarsNeverAppearNextToTheEgo) {
+  WorldParams params;
+  params.net_file = kNetDir + "/junction.net.xml";
+  params.ego_start = Pose2{{-150.0, -4.8}, 0.0};
+  params.background_vehicles = 20;
+  params.background_radius = 60.0;  // every origin edge passes near the ego
+  World world(params);
+  std::set<std::uint64_t> seen;
+  for (int tick = 0; tick < 400; ++tick) {
+    world.Step(VehicleControl{.brake = 1.0});
+    EXPECT_TRUE(world.new_contacts().empty()) << "contact at tick " << tick;
+    for (const ActorView& actor : world.actors()) {
+      if (!seen.insert(actor.id.value).second) continue;
+      EXPECT_GE(Distance(actor.pose.position, world.ego().pose.position), 35.0)
+          << "actor " << actor.id.value << " appeared at tick " << tick;
+    }
+  }
+  EXPECT_GE(seen.size(), 20u);
 }
 
 // Runs the junction with background traffic; one hash per tick over ego and actors.
