@@ -16,7 +16,7 @@ points:
   sink: {at: [$end_actor_flow_x, $end_actor_flow_y]}
 behaviour:
   parallel:
-    - background: {remove_road_lane: left}
+    - background: {remove_road_lane: right}  # the flow's lane (catalogue: RemoveRoadLane(source lane)); on the right in every route
     - actor_flow: {source: source, sink: sink, speed: $flow_speed, gap: [$source_dist_interval_min, $source_dist_interval_max], prefill: true}
 end: {ego_left_junction: 1}
 timeout: 240
