@@ -36,6 +36,9 @@ constexpr double kCommitRange = 15.0;        // m ahead where a crossing makes t
 constexpr double kSpeedWindow = 30.0;        // m ahead whose curves and limits cap the speed (Step)
 constexpr double kChord = 6.0;               // m of route the curvature is measured over
 constexpr double kCurveLateralAcceleration = 2.5;  // m/s^2 in curves (Step's curve speed)
+constexpr double kHoldHorizon = 3.0;      // s: standing in a path, hold for actors this close
+constexpr double kOncomingAngle = 2.6;    // rad: heading this far from the route's is oncoming
+constexpr double kOncomingLateral = 4.0;  // m from the route: on the ego's road
 constexpr double kMaxPredictedTurn = std::numbers::pi / 2.0;  // rad over the prediction
 
 }  // namespace
@@ -209,19 +212,22 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     if (track_it == tracks_.end()) continue;
     const Track& track = track_it->second;
     if (track.speed < kMovingSpeed) continue;
+    if (IsMergePartner(actor.id)) continue;  // joins the ego's lane: expert_merge.cc
     const double reach_out = track.speed * params_.conflict_horizon + 10.0;
     if (Distance(actor.pose.position, ego.pose.position) > params_.conflict_lookahead + reach_out) {
-    if (IsMergePartner(actor.id)) continue;  // joins the ego's lane: expert_merge.cc
       continue;
     }
     // Already in the ego's lane and going its way: a leader or a follower, which the gap
     // keeping handles.
+    bool oncoming = false;
     {
       const expert::RouteProjection p = expert::Project(route, behind, end, actor.pose.position);
-      if (p.found && std::abs(p.local.y) < 1.6 &&
-          std::abs(WrapAngle(track.heading - points[p.index].pose.heading)) < 0.5) {
-        continue;
-      }
+      const double relative = std::abs(WrapAngle(track.heading - points[p.index].pose.heading));
+      if (p.found && std::abs(p.local.y) < 1.6 && relative < 0.5) continue;
+      // Oncoming on the ego's road outside junctions (even over the centre line, as in
+      // InvadingTurn): standing still in its way is no way to let it pass.
+      oncoming = p.found && !points[p.index].in_junction &&
+                 std::abs(p.local.y) < kOncomingLateral && relative > kOncomingAngle;
     }
     // Predict: constant turn rate (capped), braking continued to a stop, no speeding up.
     double x = actor.pose.position.x;
@@ -288,18 +294,25 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     if (t_conflict < 0.0) continue;        // driving off now clears it with the margin
     const double d_front = s_min - s_ego;  // m the ego can go before it touches the actor's path
     if (d_front <= 0.0) {
-      // Part of the ego is in this actor's path already. Standing where the actor will not
-      // touch it, hold while it is about to pass; moving (or in its way), clear it.
-      const bool spot_hit = std::any_of(
-          occupancies.begin(), occupancies.end(),
-          [s_ego](const expert::PathOccupancy& o) { return o.low <= s_ego && s_ego <= o.high; });
-      if (speed < 0.5 && t_conflict < 2.0 && !spot_hit) leader = {0.0, 0.0};
+      // Part of the ego is in this actor's path already. Standing, it holds unless the
+      // actor would reach it there before (or without) it driving off into the actor.
+      double t_spot = -1.0;  // s when the actor covers where the ego stands
+      for (const expert::PathOccupancy& o : occupancies) {
+        if (o.low <= s_ego && s_ego <= o.high) {
+          t_spot = o.time;
+          break;
+        }
+      }
+      if (!oncoming && speed < 0.5 && t_conflict < kHoldHorizon &&
+          (t_spot < 0.0 || t_spot > t_conflict)) {
+        leader = {0.0, 0.0};
+      }
       continue;
     }
     const double room = d_front - kStopBeforeConflict;
     const double stopping = speed * speed / (2.0 * kYieldBraking);
     const bool ego_first = go.At(occupancies.front().time) > s_min;
-    if (room < stopping && (gap_.committed || ego_first)) {
+    if (d_front < stopping && (gap_.committed || ego_first)) {
       continue;  // too late to stop before it: go on through rather than stop in its path
     }
     const double gap = std::max(room, 0.0) + params_.min_gap;
