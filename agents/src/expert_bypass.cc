@@ -164,6 +164,7 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
     double s_last{0.0};
     double low{0.0};  // m, its right and left edges from the route centre (positive left)
     double high{0.0};
+    bool against{false};  // facing against the route (an oncoming car that stopped)
   };
   std::vector<Blocker> blockers;
   const auto& actors = *observation.actors;
@@ -187,8 +188,12 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
                                 actor.width / 2.0 * std::abs(std::cos(relative));
     const double half_along = actor.length / 2.0 * std::abs(std::cos(relative)) +
                               actor.width / 2.0 * std::abs(std::sin(relative));
-    Blocker b{a, arc_[p.index] + p.local.x - half_along, arc_[p.index] + p.local.x + half_along,
-              p.local.y - half_lateral, p.local.y + half_lateral};
+    Blocker b{a,
+              arc_[p.index] + p.local.x - half_along,
+              arc_[p.index] + p.local.x + half_along,
+              p.local.y - half_lateral,
+              p.local.y + half_lateral,
+              std::cos(relative) < 0.0};
     if (actor_speed > 0.3) {
       // A moving cyclist goes on while the ego passes: stay out until past where it will be.
       const double closing = std::max(params_.bypass_speed - actor_speed, 1.0);
@@ -228,7 +233,10 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
                   : edge - ego_half_width - params_.bypass_margin;
     return std::abs(offset) <= 4.5;  // more than a lane: not a pass we can make
   };
-  const bool pass_left = (blockers[0].low + blockers[0].high) / 2.0 < kPassRightCentre;
+  // An oncoming car that stopped over the centre line is passed on the right, away from its
+  // lane, unless it stands right of the route's centre.
+  const double centre = (blockers[0].low + blockers[0].high) / 2.0;
+  const bool pass_left = centre < (blockers[0].against ? 0.0 : kPassRightCentre);
   if (!plan_side(pass_left) && !plan_side(!pass_left)) return;
 
   const double s_first = blockers[0].s_first;
