@@ -18,5 +18,5 @@ behaviour:
           - ego_time_to_arrival: {point: beside_adversary, seconds: 2.35}
           - ego_near: {point: beside_adversary, distance: 10}
     - background: {change_road_behavior: {extra_space: 20}}
-    - cut_in: {actor: adversary, direction: left, speed: 20 / 3.6, same_lane_time: 0, change_time: 3, other_lane_time: 2, then_speed: 20 / 3.6, then_distance: 20}
+    - cut_in: {actor: adversary, direction: left, speed: 20 / 3.6, same_lane_time: 0, change_time: 3, other_lane_time: 2, then_speed: 20 / 3.6, then_distance: 27, accel: 2.5}
     - remove: [adversary, blocker]
