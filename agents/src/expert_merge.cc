@@ -130,6 +130,7 @@ constexpr double kAlongRoad = 15.0;        // m past a join where the road's hea
 constexpr double kSlant = 0.2;             // rad: a car this far off the road's heading bends
 constexpr double kMinOverlap = 2.0;        // s on the route's path: a merge, not a crossing
 constexpr double kStopBeforeMerge = 2.0;   // m between the ego's bumper and the merge point
+constexpr double kFollowerLateral = 3.0;   // m from the route a close follower may stray
 constexpr double kFollowerRange = 20.0;    // m behind: a non-yielding follower keeps a merge on
 
 }  // namespace
@@ -163,6 +164,7 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
   std::vector<expert::FlowCar> cars;
   double merge_arc = 1e18;
   bool follower_close = false;
+  std::vector<ActorId> followers;
   const int steps = static_cast<int>(kJoinHorizon / kJoinStep);
   for (const ActorView& actor : *observation.actors) {
     if (actor.kind != ActorKind::kVehicle || actor.subtype == ActorSubtype::kBicycle) continue;
@@ -180,6 +182,8 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
     double join_arc = 0.0;
     double join_time = -1.0;
     double join_heading = 0.0;
+    const bool was_follower = std::find(merge_followers_.begin(), merge_followers_.end(),
+                                        actor.id) != merge_followers_.end();
     double left_time = -1.0;
     for (int k = 0; k <= steps; ++k) {
       if (k > 0) {
@@ -192,8 +196,11 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
       const expert::RouteProjection r = expert::Project(route, first, last, p);
       if (!r.found || std::abs(r.local.x) > 3.0) continue;
       const double lateral = r.local.y - bypass_.At(r.index);
+      // A flow car already following close stays one through the route's jogs.
+      const double reach = k == 0 && was_follower ? kFollowerLateral
+                                                  : (actor.width + ego.width) / 2.0 + kJoinLateral;
       const bool on_path =
-          std::abs(lateral) < (actor.width + ego.width) / 2.0 + kJoinLateral &&
+          std::abs(lateral) < reach &&
           std::abs(WrapAngle(heading - points[r.index].pose.heading)) < kJoinHeading;
       if (on_path && join_time < 0.0) {
         join_arc = arc_[r.index] + r.local.x;
@@ -206,14 +213,14 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
     }
     if (join_time < 0.0) continue;
     // A path that only cuts across the route's (a lane the route crosses on the slant) is a
-    // crossing, which the junction logic times; a merge stays on it.
     // crossing, which the junction logic times; a merge stays on it. A car coming in on the
     // slant to a road the route runs straight along (an on-ramp) will bend into the lane: a
     // merge too.
     const bool slanted =
         std::abs(WrapAngle(join_heading - heading_at(join_arc + kAlongRoad))) > kSlant &&
         std::abs(WrapAngle(heading_at(join_arc + kAlongRoad) - heading_at(join_arc))) < kSlant;
-    if (left_time >= 0.0 && left_time - join_time < kMinOverlap && !slanted) continue;
+    const bool stays = was_follower && join_time == 0.0;
+    if (left_time >= 0.0 && left_time - join_time < kMinOverlap && !slanted && !stays) continue;
     heading = join_heading;
     // Where the route turns at the join, it is a junction turn (expert_junction.cc's job).
     if (join_time > 0.0 && std::abs(WrapAngle(heading_at(join_arc + 5.0) -
@@ -241,9 +248,11 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
     if (car.joined && !actor.background && car.arc < s_ego &&
         car.arc > s_ego - kFollowerRange - half && along > 0.8 * speed) {
       follower_close = true;  // a flow car close behind in the lane will not brake for the ego
+      followers.push_back(actor.id);
     }
     if (car.arc > s_ego - kLookBehind && car.arc < s_ego + kLookAhead) cars.push_back(car);
   }
+  merge_followers_ = followers;
   if (merge_joining_.empty() && !follower_close) {
     merge_gap_front_.reset();
     return 1e9;
@@ -270,8 +279,8 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
   const auto rear = std::find_if(cars.begin(), cars.end(), [&](const expert::FlowCar& c) {
     return !gap.rear.is_null() && c.id == gap.rear;
   });
-  if (rear != cars.end() && !rear->yields && rear->speed > speed) {
-    const double closing = rear->speed - speed;
+  if (rear != cars.end() && !rear->yields && rear->speed > speed - 1.0) {
+    const double closing = std::max(rear->speed - speed, 0.0);
     const double room = (s_ego - half) - (rear->arc + rear->length / 2.0);
     if (room - expert::RearMargin(rear->speed) <
         closing * closing / (2.0 * kPlanAcceleration) + closing) {

@@ -34,6 +34,7 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   merge_gap_front_.reset();
   merge_keep_speed_ = 0.0;
   merge_arc_ = 0.0;
+  merge_followers_.clear();
 }
 
 VehicleControl ExpertPlanner::Step(const Observation& observation) {
@@ -92,8 +93,10 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   };
   if (params_.stop_at_stop_signs) nearer(StopSignLeader(observation));
   if (params_.react_to_actors && observation.actors != nullptr) nearer(MergeLeader(observation));
+  Leader conflict;
   if (params_.yield_to_crossing && params_.react_to_actors) {
-    nearer(ConflictLeader(observation, desired_speed));
+    conflict = ConflictLeader(observation, desired_speed);
+    nearer(conflict);
   }
   // Keeping ahead of a merging car that will not brake for the ego outranks the curve speed.
   double acceleration =
@@ -106,7 +109,10 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   }
   // Merging (expert_merge.cc): the gap chosen among the cars joining the route bounds it.
   acceleration = std::min(acceleration, merge_acceleration);
-  if (acceleration > -1.0) acceleration = std::max(acceleration, merge_floor_);
+  // Speeding up to keep ahead of a flow car never overrides giving way to a crossing one.
+  if (acceleration > -1.0 && conflict.gap > 1e8) {
+    acceleration = std::max(acceleration, merge_floor_);
+  }
   VehicleControl control = AccelerationToControl(acceleration, speed);
   // Hold still firmly once stopped behind something, instead of creeping.
   if (speed < 0.3 && acceleration < 0.0) control.brake = 1.0;

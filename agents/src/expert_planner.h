@@ -145,6 +145,7 @@ class ExpertPlanner final : public Planner {
   double merge_keep_speed_{0.0};         ///< m/s to keep ahead of a car that will not brake.
   double merge_arc_{0.0};                ///< m of arc where the merge's first join is.
   std::optional<ActorId> merge_gap_front_;  ///< Front car of the gap chosen last tick.
+  std::vector<ActorId> merge_followers_;    ///< Flow cars following close on the last tick.
 };
 
 }  // namespace loopbench::agents
