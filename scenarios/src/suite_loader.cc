@@ -137,8 +137,11 @@ EpisodeSpec ParseScenarioRoute(const YamlReader& reader, const YAML::Node& node,
   }
   if (diagnostics.empty()) {
     if (scenario->town.empty() || scenario->keypoints.size() < 2) {
-      diagnostics.push_back(
-          {{file.string(), 0, 0}, "a route's scenario needs a town and keypoints"});
+      // Named, not a braced temporary: GCC 12 at -O3 warns falsely (-Wmaybe-uninitialized).
+      Diagnostic missing;
+      missing.where.file = file.string();
+      missing.message = "a route's scenario needs a town and keypoints";
+      diagnostics.push_back(std::move(missing));
     } else {
       try {
         const std::filesystem::path relative = file.parent_path() / scenario->town;
