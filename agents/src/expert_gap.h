@@ -24,6 +24,9 @@ inline constexpr double kGoPlanAcceleration = 2.5;
 struct GapState {
   bool committed{false};  ///< A gap was accepted: drive off at kGoAcceleration.
   double until_arc{0.0};  ///< m of route arc the ego's centre must pass to end it.
+  /// The ego is moving inside a path that an actor reaches soon: out of it at full pace,
+  /// above the speed it would otherwise want.
+  bool clearing{false};
 };
 
 /// One predicted moment where an actor's footprint covers the ego's path.

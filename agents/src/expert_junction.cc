@@ -164,6 +164,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   // A commitment ends past the paths crossed, or when something else has stopped the ego.
   const bool stopped = standing_since_ >= 0.0 && observation.time - standing_since_ > 0.5;
   if (gap_.committed && (s_ego > gap_.until_arc || stopped)) gap_ = {};
+  gap_.clearing = false;
   // Held up long at the same place: accept tighter (still collision-free) gaps, as a driver
   // who would otherwise never get through does.
   const double waited = standing_since_ >= 0.0 ? observation.time - standing_since_ : 0.0;
@@ -307,6 +308,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
           (t_spot < 0.0 || t_spot > t_conflict)) {
         leader = {0.0, 0.0};
       }
+      if (speed >= 0.5 && t_conflict < kHoldHorizon) gap_.clearing = true;
       continue;
     }
     const double room = d_front - kStopBeforeConflict;
@@ -320,6 +322,9 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   }
   if (leader.gap < 1e8) {
     gap_ = {};
+  } else if (gap_.clearing) {
+    gap_.committed = true;
+    gap_.until_arc = std::max(gap_.until_arc, zone_end);
   } else if (any_crossing) {
     // The gap is taken: drive off briskly until the ego is clear of the paths it crosses.
     gap_.committed = true;

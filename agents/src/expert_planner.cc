@@ -107,6 +107,11 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
       acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1) {
     acceleration = std::max(acceleration, expert::kGoAcceleration);
   }
+  // Inside a path an actor is about to reach: out of it, above a cautious speed cap too.
+  if (gap_.clearing && leader.gap > params_.min_gap + 2.0 * speed &&
+      speed < route.points[follower_.index()].speed_limit) {
+    acceleration = std::max(acceleration, expert::kGoAcceleration);
+  }
   // Merging (expert_merge.cc): the gap chosen among the cars joining the route bounds it.
   acceleration = std::min(acceleration, merge_acceleration);
   // Speeding up to keep ahead of a flow car never overrides giving way to a crossing one.
