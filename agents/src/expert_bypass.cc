@@ -36,6 +36,16 @@ constexpr double kOncomingRatio = 1.6;        // s
 constexpr double kOncomingBraking = 3.0;      // m/s^2
 constexpr double kOncomingStopRoom = 5.0;     // m bumper to bumper left when both stand
 constexpr double kAbortBeforeObstacle = 1.0;  // m: a pass is given up only this far behind it
+// InvadingTurn: oncoming scenario cars driving over the centre line are let by with a shift
+// right inside the ego's lane, just enough for the leader corridor to clear them, never more.
+constexpr double kInvadingClear = 0.05;    // m beyond the leader corridor
+constexpr double kInvadingMaxShift = 1.0;  // m: a larger intrusion is not kept right of
+constexpr double kInvadingRange = 60.0;    // m ahead within which they are looked for
+constexpr double kInvadingKeep = 10.0;     // m the shift is held past where the last one was
+// Past the obstacles with a car ahead in the lane a pass uses: back in over a short ramp.
+constexpr double kBackInClear = 0.5;   // m the ego's rear must be past the obstacles' front
+constexpr double kBackInRange = 40.0;  // m ahead within which such a car counts
+constexpr double kBackInRamp = 6.0;    // m
 
 /// Whether an oncoming car that brakes for the ego in its lane stops far enough away for the
 /// ego to be back in its own lane first: the ego (front at `ego_front`, `v0` m/s) accelerates
@@ -61,6 +71,103 @@ bool OncomingStopsBeyond(double ego_front, double v0, double v_pull, double pull
     if (c - e < kOncomingStopRoom) return false;
   }
   return e >= clear;
+}
+
+/// The sideways shift (negative: right, m) that lets oncoming scenario cars over the centre
+/// line pass clear of the ego's corridor, and the arc (m) up to which it is needed; 0 when none.
+double InvadingShift(const Observation& observation, const std::vector<double>& arc, size_t start,
+                     double corridor_half_width, double* s_until) {
+  const DenseRoute& route = *observation.dense_route;
+  const auto& points = route.points;
+  const double s_ego = arc[start];
+  const size_t last = IndexAt(arc, s_ego + kInvadingRange) + 1;
+  double shift = 0.0;
+  for (const ActorView& actor : *observation.actors) {
+    if (actor.background || actor.kind != ActorKind::kVehicle) continue;
+    if (Distance(actor.pose.position, observation.ego.pose.position) > kInvadingRange + 10.0) {
+      continue;
+    }
+    const RouteProjection p = Project(route, start, last, actor.pose.position);
+    if (!p.found || points[p.index].in_junction) continue;
+    const double s = arc[p.index] + p.local.x;
+    if (s < s_ego) continue;
+    // Oncoming, left of the route's centre (in its own lane but over the line), not head-on.
+    if (Dot(actor.velocity, points[p.index].pose.Forward()) > -0.5 || p.local.y < 0.5) continue;
+    const double needed = p.local.y - (corridor_half_width + actor.width / 2.0 + kInvadingClear);
+    if (needed >= 0.0 || needed < -kInvadingMaxShift) continue;
+    shift = std::min(shift, needed);
+    *s_until = std::max(*s_until, s + actor.length / 2.0 + kInvadingKeep);
+  }
+  return shift;
+}
+
+/// Keeps right of oncoming scenario cars over the centre line: starts the shift in `bypass`
+/// (when `keeping` is false and it is 0) or widens and extends it (when `keeping`). Whether
+/// the shift is, or now is, such a keep-right.
+bool KeepRightOfInvaders(const Observation& observation, const std::vector<double>& arc,
+                         size_t start, const ExpertParams& params, bool keeping,
+                         LateralProfile* bypass) {
+  double s_until = arc[start];
+  const double shift = InvadingShift(observation, arc, start, params.corridor_half_width, &s_until);
+  if (keeping) {
+    // Held while more of them come: as far right as the widest needs, until past the last.
+    if (shift < 0.0) {
+      bypass->offset = std::min(bypass->offset, shift);
+      const size_t until = IndexAt(arc, s_until);
+      if (until > bypass->full_end) {
+        bypass->full_end = until;
+        bypass->ramp_out_end = IndexAt(arc, s_until + params.bypass_ramp);
+      }
+    }
+    return true;
+  }
+  if (shift >= 0.0 || bypass->offset != 0.0) return false;
+  LateralProfile profile;
+  profile.offset = shift;
+  // Within the lane: no slow pull-out (Step caps the speed before full_start), the shift is
+  // small enough for the steering to take at once.
+  profile.ramp_in_start = start;
+  profile.full_start = start;
+  profile.full_end = IndexAt(arc, s_until);
+  profile.ramp_out_end = IndexAt(arc, s_until + params.bypass_ramp);
+  const auto& points = observation.dense_route->points;
+  for (size_t i = start; i <= profile.ramp_out_end && i < points.size(); ++i) {
+    if (points[i].in_junction) return false;
+  }
+  *bypass = profile;
+  return true;
+}
+
+/// Past the obstacles of a pass with a car ahead in the lane it uses (oncoming, or one that
+/// stopped for the ego), the ego steers back in at once, its rear clear of them, instead of
+/// along the planned ramp: that car brakes for the ego in its lane, and the ego, held up by it
+/// while still shifted, would never get back.
+void BackInBeforeOncoming(const Observation& observation, const std::vector<double>& arc,
+                          size_t start, LateralProfile* bypass) {
+  const EgoState& ego = observation.ego;
+  const double s_ego = arc[start];
+  // PlanBypass ends the full shift a car length and 1 m past the obstacles' front.
+  const double s_obstacles_end = arc[bypass->full_end] - ego.length - 1.0;
+  if (start >= bypass->full_end || s_ego - ego.length / 2.0 < s_obstacles_end + kBackInClear) {
+    return;
+  }
+  const DenseRoute& route = *observation.dense_route;
+  const size_t last = IndexAt(arc, s_ego + kBackInRange) + 1;
+  bool in_the_way = false;
+  for (const ActorView& actor : *observation.actors) {
+    if (actor.kind != ActorKind::kVehicle) continue;
+    if (Distance(actor.pose.position, ego.pose.position) > kBackInRange + 10.0) continue;
+    const RouteProjection p = Project(route, start, last, actor.pose.position);
+    if (!p.found || arc[p.index] + p.local.x < s_ego) continue;
+    const bool on_pass_side = bypass->offset > 0.0 ? p.local.y > 0.8 : p.local.y < -0.8;
+    if (on_pass_side && Dot(actor.velocity, route.points[p.index].pose.Forward()) < 0.5) {
+      in_the_way = true;
+      break;
+    }
+  }
+  if (!in_the_way) return;
+  bypass->full_end = start;
+  bypass->ramp_out_end = std::max(start + 1, IndexAt(arc, s_ego + kBackInRamp));
 }
 }  // namespace
 
@@ -157,6 +264,11 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
   const double s_ego = arc_[start];
   const size_t scan_end = IndexAt(arc_, s_ego + params_.bypass_detect_range + 10.0) + 1;
   const double ego_half_width = ego.width / 2.0;
+  if (KeepRightOfInvaders(observation, arc_, start, params_, false, &bypass_)) {
+    passing_.clear();
+    bypass_cluster_.clear();
+    return;
+  }
 
   struct Blocker {
     size_t actor{0};
@@ -340,6 +452,11 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
 }
 
 void ExpertPlanner::KeepBypassPastMovers(const Observation& observation) {
+  if (bypass_.offset < 0.0 && bypass_cluster_.empty() && passing_.empty() && emergency_.is_null() &&
+      observation.actors != nullptr) {
+    KeepRightOfInvaders(observation, arc_, follower_.index(), params_, true, &bypass_);
+    return;
+  }
   if (bypass_.offset != 0.0 && passing_.empty() && emergency_.is_null() &&
       !bypass_cluster_.empty() && observation.actors != nullptr) {
     // Not yet beside the obstacles and the gap closed (a car came into view, or one stopped in
@@ -359,6 +476,8 @@ void ExpertPlanner::KeepBypassPastMovers(const Observation& observation) {
         bypass_ = LateralProfile{};
         bypass_cluster_.clear();
       }
+    } else {
+      BackInBeforeOncoming(observation, arc_, follower_.index(), &bypass_);
     }
     return;
   }

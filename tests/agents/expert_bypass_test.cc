@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The expert's obstacle passing (agents/src/expert_bypass.cc): which side it passes on and
 // when it gives a pass up.
+#include <algorithm>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -88,6 +89,34 @@ TEST_F(ExpertBypassTest, GivesUpAPassWhenAnOncomingCarStopsInTheLaneItUses) {
   EXPECT_GT(Hold(expert, 60, &tick).steer, -0.01);
   actors_.pop_back();
   EXPECT_LT(Hold(expert, 60, &tick).steer, -0.05);
+}
+
+// InvadingTurn: oncoming scenario cars drive over the centre line into the ego's lane. The
+// expert keeps right inside its lane and drives on past them instead of stopping for each.
+TEST_F(ExpertBypassTest, KeepsRightOfOncomingCarsOverTheCentreLine) {
+  observation_.ego.velocity = {8.0, 0.0};
+  ExpertPlanner expert;
+  expert.Reset(0);
+  int tick = 0;
+  double min_steer = 1.0;
+  double max_steer = -1.0;
+  double max_brake = 0.0;
+  for (int k = 0; k < 20; ++k, ++tick) {
+    // The ego's lane centre is y = 0, the opposite lane's 3.5 m left; the car is 1.7 m left of
+    // the ego's centre, so its right side is 0.75 m from it: over the ego's left side.
+    ActorView oncoming = Still(2, 60.0 - 13.89 * 0.05 * k, 1.7, 4.5, 1.9);
+    oncoming.pose.heading = std::numbers::pi;
+    oncoming.velocity = {-13.89, 0.0};
+    actors_ = {oncoming};
+    observation_.time = 0.05 * tick;
+    const VehicleControl control = expert.Step(observation_);
+    min_steer = std::min(min_steer, control.steer);
+    max_steer = std::max(max_steer, control.steer);
+    max_brake = std::max(max_brake, control.brake);
+  }
+  EXPECT_GT(max_steer, 0.02);   // CARLA: positive steer turns right
+  EXPECT_GT(min_steer, -0.01);  // never towards it
+  EXPECT_EQ(max_brake, 0.0);    // no stopping for a car that will pass beside
 }
 
 }  // namespace
