@@ -230,6 +230,11 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
       oncoming = p.found && !points[p.index].in_junction &&
                  std::abs(p.local.y) < kOncomingLateral && relative > kOncomingAngle;
     }
+    // Passing obstacles in its lane: the pass's own gap check counts on an oncoming scenario
+    // car braking for the ego (expert_bypass.cc); yielding to it here would strand the ego.
+    if (oncoming && !actor.background && bypass_.offset != 0.0 && !bypass_cluster_.empty()) {
+      continue;
+    }
     // Predict: constant turn rate (capped), braking continued to a stop, no speeding up.
     double x = actor.pose.position.x;
     double y = actor.pose.position.y;
