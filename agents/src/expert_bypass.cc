@@ -35,6 +35,7 @@ constexpr double kOncomingBase = 10.0;        // m
 constexpr double kOncomingRatio = 1.6;        // s
 constexpr double kOncomingBraking = 3.0;      // m/s^2
 constexpr double kOncomingStopRoom = 5.0;     // m bumper to bumper left when both stand
+constexpr double kOncomingDriveOff = 2.0;     // m/s^2 once the ego's centre left its lane
 constexpr double kAbortBeforeObstacle = 1.0;  // m: a pass is given up only this far behind it
 // InvadingTurn: oncoming scenario cars driving over the centre line are let by with a shift
 // right inside the ego's lane, just enough for the leader corridor to clear them, never more.
@@ -49,28 +50,32 @@ constexpr double kBackInRamp = 6.0;    // m
 
 /// Whether an oncoming car that brakes for the ego in its lane stops far enough away for the
 /// ego to be back in its own lane first: the ego (front at `ego_front`, `v0` m/s) accelerates
-/// at 1.5 m/s^2, to `v_pull` until `pull_end`, then to `v_max`, until its front reaches `clear`;
-/// the car (rear bumper facing the ego at `car_front`) comes at `speed` m/s until the ego is
-/// within its detection range with the ego fully shifted, then brakes.
+/// at 1.5 m/s^2, to `v_pull` until `pull_end`, then to `v_max`, until its front reaches
+/// `back_in`; the car (rear bumper facing the ego at `car_front`) comes at `speed` m/s until the
+/// ego is within its detection range with the ego fully shifted, then brakes, and drives off
+/// again (kOncomingDriveOff) once the ego's centre is out of its lane (ego front at
+/// `centre_out`), as sim's flow agents do, while the ego's side may still be in its way.
 bool OncomingStopsBeyond(double ego_front, double v0, double v_pull, double pull_end, double v_max,
-                         double clear, double car_front, double speed) {
+                         double centre_out, double back_in, double car_front, double speed) {
   constexpr double kDt = 0.05;
   double e = ego_front;
   double v = v0;
   double c = car_front;
   double u = speed;
-  for (int step = 0; step < 600 && e < clear; ++step) {
+  for (int step = 0; step < 600 && e < back_in; ++step) {
     const double target = e < pull_end ? v_pull : v_max;
     v = v < target ? std::min(target, v + 1.5 * kDt) : target;
     // It sees the ego only once the ego is well into its lane: from the full shift on.
-    if (e >= pull_end && c - e < kOncomingBase + kOncomingRatio * u) {
+    if (e >= centre_out) {
+      u = std::min(speed, u + kOncomingDriveOff * kDt);
+    } else if (e >= pull_end && c - e < kOncomingBase + kOncomingRatio * u) {
       u = std::max(0.0, u - kOncomingBraking * kDt);
     }
     e += v * kDt;
     c -= u * kDt;
     if (c - e < kOncomingStopRoom) return false;
   }
-  return e >= clear;
+  return e >= back_in;
 }
 
 /// The sideways shift (negative: right, m) that lets oncoming scenario cars over the centre
@@ -427,9 +432,12 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
       // (background cars are not relied on); enough if it stops beyond where the ego is back in.
       if (actor.background || actor.kind != ActorKind::kVehicle) return false;
       const double ego_front = s_ego + ego.length / 2.0;
-      const double clear = s_exit + params_.bypass_ramp / 2.0 + ego.length / 2.0;
+      // Past the obstacles it steers back in over kBackInRamp (BackInBeforeOncoming): its
+      // centre leaves the car's lane half-way, its side the whole way.
+      const double back_in = s_exit - 1.0 + kBackInClear + kBackInRamp;
+      const double centre_out = back_in - kBackInRamp / 2.0;
       if (!OncomingStopsBeyond(ego_front, v0, v_pull, arc_[profile.full_start] + ego.length / 2.0,
-                               v_max, clear, s_actor - actor.length / 2.0, -along)) {
+                               v_max, centre_out, back_in, s_actor - actor.length / 2.0, -along)) {
         return false;
       }
     } else if (along <= 0.5) {
