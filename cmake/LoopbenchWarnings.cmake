@@ -8,6 +8,10 @@ target_compile_options(loopbench_options INTERFACE
   -ffp-contract=off -fno-fast-math)
 if(LOOPBENCH_WERROR)
   target_compile_options(loopbench_options INTERFACE -Werror)
+  # GCC 12 at -O3 reports false -Wmaybe-uninitialized and -Wrestrict inside libstdc++'s
+  # std::string (GCC bugs 105329, 105651): they stay warnings in Release, not errors.
+  target_compile_options(loopbench_options INTERFACE
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-Wno-error=maybe-uninitialized;-Wno-error=restrict>)
 endif()
 if(LOOPBENCH_SANITIZE)
   target_compile_options(loopbench_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
