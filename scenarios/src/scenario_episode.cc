@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include "loopbench/common/error.h"
@@ -35,6 +36,10 @@ constexpr double kTriggerDistance = 2.0;
 constexpr double kSinkDistance = 2.0;
 /// m kept free around a flow's source before its next car appears.
 constexpr double kFlowSpawnClearance = 0.5;
+/// m from a BicycleFlow's source to the bike lane it rides (Bench2Drive: 10 m).
+constexpr double kBikeLaneReach = 10.0;
+/// m a BicycleFlow rides past its junction's exit (Bench2Drive: 40 m).
+constexpr double kBikeFlowPastExit = 40.0;
 /// m off every lane at which the world refuses a spawn (sim::ActorSpec::max_distance_off_lane).
 constexpr double kMaxSpawnOffLane = 5.0;
 /// A yield failure and a scenario timeout each multiply the score by this (Bench2Drive 2.0).
@@ -927,9 +932,67 @@ struct ScenarioEpisode::Impl {
     return target;
   }
 
+  /// BicycleFlow's plan (catalogue C6): from the Biking lane nearest the source (within
+  /// kBikeLaneReach), along the bike lanes (straight on first) through the next junction to
+  /// kBikeFlowPastExit beyond its exit. Nullopt when no bike lane is that near or it reaches no
+  /// junction exit.
+  std::optional<Path> BikeLanePath(const Pose2& source) const {
+    const auto nearest = network.NearestLane(source, routes::LaneType::kBike);
+    if (!nearest || nearest->distance > kBikeLaneReach) return std::nullopt;
+    std::vector<Vec2> points;
+    const auto append = [&](const std::vector<Vec2>& shape, double from, double to) {
+      const Path lane_path(shape);
+      if (lane_path.empty()) return;
+      to = std::min(to, lane_path.length());
+      if (points.empty()) points.push_back(lane_path.At(from).position);
+      double s = 0.0;
+      for (size_t i = 1; i < shape.size(); ++i) {
+        s += Distance(shape[i - 1], shape[i]);
+        if (s <= from + 1e-6) continue;
+        if (s >= to) break;
+        if (Distance(points.back(), shape[i]) > 1e-6) points.push_back(shape[i]);
+      }
+      points.push_back(lane_path.At(to).position);
+    };
+    int lane = nearest->lane;
+    double from = nearest->s;
+    bool crossed = false;  // through a junction: the next ordinary lane is its exit
+    for (int hops = 0; hops < 64 && lane >= 0; ++hops) {
+      const routes::Lane& l = network.lanes()[static_cast<size_t>(lane)];
+      if (crossed && !l.internal) {
+        append(l.shape, 0.0, kBikeFlowPastExit);
+        return Path(std::move(points));
+      }
+      append(l.shape, from, kInf);
+      crossed = crossed || l.internal;
+      from = 0.0;
+      const auto connections = network.ConnectionsFrom(lane);
+      if (connections.empty()) break;
+      const routes::Connection* next = connections.front();
+      for (const auto* connection : connections) {
+        if (connection->direction == 's') {
+          next = connection;
+          break;
+        }
+      }
+      if (next->via_lane >= 0 && next->via_lane != lane) {
+        append(network.lanes()[static_cast<size_t>(next->via_lane)].shape, 0.0, kInf);
+        crossed = true;
+      }
+      crossed = crossed || network.lanes()[static_cast<size_t>(lane)].junction >= 0;
+      lane = next->to_lane;
+    }
+    return std::nullopt;
+  }
+
   Path FlowPath(const Behaviour& b, const Pose2* ego_pose) {
     const Pose2 source = Resolve(b.args.points.at("source"), ego_pose);
     const Pose2 sink = Resolve(b.args.points.at("sink"), ego_pose);
+    // Bicycles ride the bike lanes to their computed end (the sink only serves towns without
+    // one); the route planner below knows only the driving lanes.
+    if (Word(b, "kind", "vehicle") == "bicycle") {
+      if (auto bike = BikeLanePath(source)) return std::move(*bike);
+    }
     try {
       const DenseRoute path =
           routes::PlanRoute(network, {source.position, sink.position}, b.mark.ToString());

@@ -293,18 +293,18 @@ def generate():
         w.write("VanillaNonSignalizedTurnEncounterStopsign", i + 1, town, pts, 4, {}, note)
         town, pts, note = t_junction(i + 1, "LRLRR"[i])
         w.write("T_Junction", i + 1, town, pts, 22, {}, note)
-    # Bicycle flow across the ego's left turn: town03's bike lanes, town04's arterial bike lanes.
-    bike = [("town04_arterial", (200, 0), "N", (1.625, 1.625), (260, 8.0)),
-            ("town04_arterial", (200, 0), "S", (1.625, 1.625), (140, -8.0)),
-            ("town04_arterial", (200, 0), "N", (1.625, 1.625), (280, 8.0)),
-            ("town04_arterial", (200, 0), "S", (1.625, 1.625), (120, -8.0)),
-            ("town04_arterial", (200, 0), "N", (1.625, 1.625), (250, 8.0))]
-    for i, (town, centre, heading, offsets, source) in enumerate(bike):
-        pts = junction_route(centre, heading, "L", offsets[0], 1.75, 45, 35)
-        w.write("CrossingBicycleFlow", i + 1, town, pts, 7,
+    # Bicycle flow across the ego's left turn (catalogue C6): the ego drives the arterial's left
+    # lane into a1 and turns left into the cross street (3.25 m lanes, x = 200 -/+ 1.625); the
+    # cyclists start on the far-side (opposite-direction) bike lane, y = +/-7.75, ahead of the ego
+    # and ride straight through a1 towards it, across its turn.
+    bike = [("E", (260, 7.75)), ("W", (140, -7.75)), ("E", (280, 7.75)), ("W", (120, -7.75)),
+            ("E", (250, 7.75))]
+    for i, (heading, source) in enumerate(bike):
+        pts = junction_route((200, 0), heading, "L", 1.75, 1.625, 45, 35)
+        w.write("CrossingBicycleFlow", i + 1, "town04_arterial", pts, 7,
                 {"start_actor_flow_x": source[0], "start_actor_flow_y": source[1], "flow_speed": w.u(8, 12),
                  "source_dist_interval_min": w.u(5, 15), "source_dist_interval_max": w.u(25, 30)},
-                "cyclists on the arterial's bike lane cross the ego's left turn at a1")
+                "cyclists on the far-side bike lane of the arterial cross the ego's left turn at a1")
     # Highway types on town07 (eastbound lanes y = -1.875, -5.625, -9.375; on-ramp r0 (300,
     # -120) -> h1 (600, 0); off-ramp from the deceleration lane h3..h4 (1400..1600) to x0).
     def ramp_on(t):  # the on-ramp r0_h1, its segment (450.76, -61.71) -> (560.44, -7.87)

@@ -11,6 +11,8 @@ parameters:
   source_dist_interval_max: {default: 50, unit: m}  # B2D 25-30
 points:
   source: {at: [$start_actor_flow_x, $start_actor_flow_y]}
+  # Only where no bike lane is within 10 m of the source: a bicycle flow rides the bike lanes
+  # from there straight through the junction to 40 m past its exit (Bench2Drive computes the end).
   sink: {from: junction_exit, s: 40, lane: opposite}
 behaviour:
   parallel:

@@ -1,13 +1,13 @@
-# CrossingBicycleFlow route 4 of 5: cyclists on the arterial's bike lane cross the ego's left turn at a1.
+# CrossingBicycleFlow route 4 of 5: cyclists on the far-side bike lane of the arterial cross the ego's left turn at a1.
 name: CrossingBicycleFlow_4
 extends: CrossingBicycleFlow
 town: town04_arterial
-keypoints: [[198.38, 45], [235, -1.75]]
+keypoints: [[245, 1.75], [198.38, -35]]
 weather: 19
 trigger: {from: route, s: 7}
 parameters:
   start_actor_flow_x: 120
-  start_actor_flow_y: -8.0
+  start_actor_flow_y: -7.75
   flow_speed: 12
   source_dist_interval_min: 12
   source_dist_interval_max: 29
