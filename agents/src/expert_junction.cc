@@ -40,6 +40,8 @@ constexpr double kHoldHorizon = 3.0;      // s: standing in a path, hold for act
 constexpr double kOncomingAngle = 2.6;    // rad: heading this far from the route's is oncoming
 constexpr double kOncomingLateral = 4.0;  // m from the route: on the ego's road
 constexpr double kMaxPredictedTurn = std::numbers::pi / 2.0;  // rad over the prediction
+constexpr double kSameWay = 0.5;      // rad: a path ending this close to the route's heading joins
+constexpr double kJoinLength = 10.0;  // m of route a joining path must run along
 
 }  // namespace
 
@@ -180,6 +182,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   // whatever lower cap holds it now.
   const size_t last = std::min(IndexAt(arc_, arc_[end - 1] + kSpeedWindow) + 1, points.size());
   std::vector<double> point_speed(last - first, 0.0);
+  std::vector<double> curve_speed(last - first, 1e9);
   for (size_t i = first; i < last; ++i) {
     size_t j = i;
     while (j + 1 < points.size() && arc_[j] - arc_[i] < kChord) ++j;
@@ -187,14 +190,21 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     const double curvature =
         span > 1.0 ? std::abs(WrapAngle(points[j].pose.heading - points[i].pose.heading)) / span
                    : 0.0;
-    point_speed[i - first] =
-        std::min(points[i].speed_limit,
-                 curvature > 1e-4 ? std::sqrt(kCurveLateralAcceleration / curvature) : 1e9);
+    curve_speed[i - first] =
+        curvature > 1e-4 ? std::sqrt(kCurveLateralAcceleration / curvature) : 1e9;
+    point_speed[i - first] = std::min(points[i].speed_limit, curve_speed[i - first]);
   }
   const auto route_cap = [&](double s) {
     double cap = 1e9;
     for (size_t i = IndexAt(arc_, s); i < last && arc_[i] <= s + kSpeedWindow; ++i) {
       if (i >= first) cap = std::min(cap, point_speed[i - first]);
+    }
+    return cap;
+  };
+  const auto curve_cap = [&](double s) {
+    double cap = 1e9;
+    for (size_t i = IndexAt(arc_, s); i < last && arc_[i] <= s + kSpeedWindow; ++i) {
+      if (i >= first) cap = std::min(cap, curve_speed[i - first]);
     }
     return cap;
   };
@@ -296,7 +306,35 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
       any_crossing = true;
       zone_end = std::max(zone_end, s_max);
     }
-    const double t_conflict = expert::FirstConflict(occupancies, go, margin);
+    // A path that joins the route going its way (a flow the ego turns into): past the join the
+    // ego keeps ahead of it at its speed, above the limit if need be (expert_merge.cc's follower
+    // keeping does so), rather than be caught up at the route's speed: else no gap in a flow
+    // faster than the limit is ever taken.
+    const bool joins =
+        !oncoming && s_max - s_min > kJoinLength &&
+        std::abs(WrapAngle(heading - points[IndexAt(arc_, s_max)].pose.heading)) < kSameWay;
+    double t_conflict = 0.0;
+    if (joins && track.speed > route_cap(s_min) + 0.5) {
+      const double keep = track.speed + 0.5;
+      // Driven at the brisk rate a taken gap is driven at (Step), not the cautious plan's.
+      expert::GoProfile keep_up;
+      double s_go = s_ego;
+      double v_go = speed;
+      for (double t = 0.0; t <= params_.conflict_horizon + 2.0 + 1e-9;
+           t += expert::kGoProfileStep) {
+        keep_up.arc.push_back(s_go);
+        const double cap = std::min(route_cap(s_go), other_cap);
+        const double v_cap =
+            std::max(s_go < s_min ? cap : std::max(cap, std::min(keep, curve_cap(s_go))), 1.0);
+        const double v_next =
+            std::min(v_go + expert::kGoAcceleration * expert::kGoProfileStep, v_cap);
+        s_go += 0.5 * (v_go + v_next) * expert::kGoProfileStep;
+        v_go = v_next;
+      }
+      t_conflict = expert::FirstConflict(occupancies, keep_up, margin);
+    } else {
+      t_conflict = expert::FirstConflict(occupancies, go, margin);
+    }
     if (t_conflict < 0.0) continue;        // driving off now clears it with the margin
     const double d_front = s_min - s_ego;  // m the ego can go before it touches the actor's path
     if (d_front <= 0.0) {
