@@ -195,6 +195,35 @@ TEST(ExpertMerge, LetsACutInCarInWithoutContact) {
   EXPECT_LT(outcome.min_speed, kCarSpeed);
 }
 
+/// A route that comes up from the south along x = -10 and turns right (radius 10 m) into the
+/// road along y = 0, heading +x, to x = 400; speed limit `limit` m/s throughout.
+DenseRoute MakeRightTurn(double limit) {
+  constexpr double kRadius = 10.0;
+  std::vector<Vec2> line;
+  for (double y = -50.0; y < -kRadius; y += 0.5) line.push_back({-kRadius, y});
+  for (double a = 0.0; a < std::acos(-1.0) / 2.0; a += 0.05) {
+    line.push_back({-kRadius * std::cos(a), -kRadius + kRadius * std::sin(a)});
+  }
+  for (double x = 0.0; x <= 400.0; x += 0.5) line.push_back({x, 0.0});
+  DenseRoute route;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const Vec2 d = line[std::min(i + 1, line.size() - 1)] - line[i == 0 ? 0 : i - 1];
+    route.points.push_back(
+        {{line[i], std::atan2(d.y, d.x)}, RoadOption::kLaneFollow, false, limit});
+  }
+  return route;
+}
+
+// A right turn into a flow faster (12 m/s) than the route's limit (7 m/s), 45 m apart (a 3.4 s
+// headway) and never braking (SignalizedJunctionRightTurn's). Checked at the limit, every gap
+// would be caught up from behind, and the ego waited at the turn for good; a driver turns in
+// behind one car and keeps ahead of the next at the flow's speed, touching none.
+TEST(ExpertMerge, TurnsIntoAFlowFasterThanTheLimit) {
+  const Outcome outcome = RunMerge(MakeRightTurn(7.0), Flow(12.0, 45.0, 0.0), 0.0, 0.0, 40.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_GT(outcome.end_x, 150.0) << "did not turn into the flow";
+}
+
 // The gap choice itself: with a car closing behind at the merge point too soon for the ego to
 // get up to speed in front of it, the ego takes the gap behind that car.
 TEST(ExpertMerge, ChoosesTheGapBehindACarItCannotBeatToTheMergePoint) {
