@@ -16,7 +16,14 @@ using expert::RouteProjection;
 using expert::TravelTime;
 
 namespace {
-constexpr double kPullOutSpeed = 3.0;       // m/s while shifting out from close behind an obstacle
+// m/s while shifting out from close behind an obstacle, over a ramp of kPullOutRamp m (half of
+// bypass_ramp); over a longer ramp faster, at the same lateral acceleration, up to kPullOutMax.
+constexpr double kPullOutSpeed = 3.0;
+constexpr double kPullOutRamp = 5.0;
+constexpr double kPullOutMax = 6.0;
+// m/s^2 the gap check counts on while pulling out and passing: Step drives a pass at
+// kGoAcceleration (3 m/s^2) unless something holds it back; the rest is margin.
+constexpr double kPassAcceleration = 2.0;
 constexpr double kSlowCyclist = 5.0;        // m/s: slower cyclists in the lane are passed
 constexpr double kCyclistPassRange = 25.0;  // m: from this close
 constexpr double kAbortRoom = 5.0;  // m behind a cyclist within which a pass is no longer given up
@@ -29,13 +36,16 @@ constexpr double kLaneChangeTime = 3.0;   // s of closing speed the gap must als
 // overtaking side (on a two-way road the opposite lane): one on the lane centre, as a
 // construction site's sign, leaves no room on the right without leaving the road.
 constexpr double kPassRightCentre = 0.5;  // m
-// Oncoming scenario cars (Bench2Drive's OppositeActorFlow BasicAgents) brake for a car in their
-// lane within 10 m + 1.6 v; the expert assumes a little less than their 4 m/s^2.
+// Oncoming scenario cars (Bench2Drive's OppositeActorFlow BasicAgents) brake for a car whose
+// centre is in their lane within 10 m + 1.6 v of their front, and speed up again (3 m/s^2) as
+// soon as it is not: they hover at that range, closing in as they slow. The expert assumes a
+// little less braking than their 4 m/s^2.
 constexpr double kOncomingBase = 10.0;        // m
 constexpr double kOncomingRatio = 1.6;        // s
 constexpr double kOncomingBraking = 3.0;      // m/s^2
 constexpr double kOncomingStopRoom = 5.0;     // m bumper to bumper left when both stand
-constexpr double kOncomingDriveOff = 2.0;     // m/s^2 once the ego's centre left its lane
+constexpr double kOncomingDriveOff = 3.0;     // m/s^2 with the ego's centre out of range
+constexpr double kOncomingLaneHalf = 1.75;    // m: the half width of their lane
 constexpr double kAbortBeforeObstacle = 1.0;  // m: a pass is given up only this far behind it
 // InvadingTurn: oncoming scenario cars driving over the centre line are let by with a shift
 // right inside the ego's lane, just enough for the leader corridor to clear them, never more.
@@ -50,11 +60,12 @@ constexpr double kBackInRamp = 6.0;    // m
 
 /// Whether an oncoming car that brakes for the ego in its lane stops far enough away for the
 /// ego to be back in its own lane first: the ego (front at `ego_front`, `v0` m/s) accelerates
-/// at 1.5 m/s^2, to `v_pull` until `pull_end`, then to `v_max`, until its front reaches
+/// at kPassAcceleration, to `v_pull` until `pull_end`, then to `v_max`, until its front reaches
 /// `back_in`; the car (rear bumper facing the ego at `car_front`) comes at `speed` m/s until the
-/// ego is within its detection range with the ego fully shifted, then brakes, and drives off
-/// again (kOncomingDriveOff) once the ego's centre is out of its lane (ego front at
-/// `centre_out`), as sim's flow agents do, while the ego's side may still be in its way.
+/// ego is within its detection range with the ego fully shifted, then brakes while the ego is
+/// within that (shrinking) range, speeds up again (kOncomingDriveOff) while it is not, and once
+/// the ego's centre is out of its lane (ego front at `centre_out`), as sim's flow agents do,
+/// while the ego's side may still be in its way.
 bool OncomingStopsBeyond(double ego_front, double v0, double v_pull, double pull_end, double v_max,
                          double centre_out, double back_in, double car_front, double speed) {
   constexpr double kDt = 0.05;
@@ -64,12 +75,12 @@ bool OncomingStopsBeyond(double ego_front, double v0, double v_pull, double pull
   double u = speed;
   for (int step = 0; step < 600 && e < back_in; ++step) {
     const double target = e < pull_end ? v_pull : v_max;
-    v = v < target ? std::min(target, v + 1.5 * kDt) : target;
+    v = v < target ? std::min(target, v + kPassAcceleration * kDt) : target;
     // It sees the ego only once the ego is well into its lane: from the full shift on.
-    if (e >= centre_out) {
-      u = std::min(speed, u + kOncomingDriveOff * kDt);
-    } else if (e >= pull_end && c - e < kOncomingBase + kOncomingRatio * u) {
+    if (e >= pull_end && e < centre_out && c - e < kOncomingBase + kOncomingRatio * u) {
       u = std::max(0.0, u - kOncomingBraking * kDt);
+    } else if (e >= pull_end) {
+      u = std::min(speed, u + kOncomingDriveOff * kDt);
     }
     e += v * kDt;
     c -= u * kDt;
@@ -389,6 +400,12 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
   }
 }
 
+double ExpertPlanner::PullOutSpeed(const LateralProfile& profile) const {
+  // The lateral acceleration of a shift grows with (speed / ramp length)^2.
+  const double ramp = arc_[profile.full_start] - arc_[profile.ramp_in_start];
+  return std::clamp(kPullOutSpeed * ramp / kPullOutRamp, kPullOutSpeed, kPullOutMax);
+}
+
 bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralProfile& profile,
                                   const std::vector<size_t>& cluster) const {
   const DenseRoute& route = *observation.dense_route;
@@ -396,15 +413,16 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
   const size_t start = follower_.index();
   const double s_ego = arc_[start];
   const double s_exit = arc_[profile.full_end];
-  // Time to reach the exit accelerating at 1.5 m/s^2: at the pull-out speed until the full
-  // shift (Step's cap), then up to the bypass speed.
+  // Time to reach the exit accelerating at kPassAcceleration: up to the pull-out speed until
+  // the full shift (Step's cap), then up to the bypass speed.
   const double v0 = std::max(ego.forward_speed(), 0.0);
   const double v_max = std::max(params_.bypass_speed, v0);
   const double pull_out = std::max(0.0, std::min(arc_[profile.full_start], s_exit) - s_ego);
-  const double v_pull = std::max(kPullOutSpeed, v0);
-  const double t_pull = TravelTime(pull_out, v0, 1.5, v_pull);
-  const double v_full = std::min(v_pull, std::sqrt(v0 * v0 + 3.0 * pull_out));
-  const double t_exit = t_pull + TravelTime(s_exit - s_ego - pull_out, v_full, 1.5, v_max);
+  const double v_pull = std::max(PullOutSpeed(profile), v0);
+  const double t_pull = TravelTime(pull_out, v0, kPassAcceleration, v_pull);
+  const double v_full = std::min(v_pull, std::sqrt(v0 * v0 + 2.0 * kPassAcceleration * pull_out));
+  const double t_exit =
+      t_pull + TravelTime(s_exit - s_ego - pull_out, v_full, kPassAcceleration, v_max);
   const size_t first = start > 40 ? start - 40 : 0;
   const size_t last = IndexAt(arc_, s_exit + 150.0) + 1;
   const auto& actors = *observation.actors;
@@ -432,10 +450,14 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
       // (background cars are not relied on); enough if it stops beyond where the ego is back in.
       if (actor.background || actor.kind != ActorKind::kVehicle) return false;
       const double ego_front = s_ego + ego.length / 2.0;
-      // Past the obstacles it steers back in over kBackInRamp (BackInBeforeOncoming): its
-      // centre leaves the car's lane half-way, its side the whole way.
+      // Past the obstacles it steers back in over kBackInRamp (BackInBeforeOncoming), its side
+      // in the car's way the whole way, its centre in the car's lane only while shifted more
+      // than `in_lane`: a shift too small for that is not braked for at all.
+      const double in_lane = std::abs(lateral) - kOncomingLaneHalf;
+      if (std::abs(profile.offset) <= in_lane + 0.1) return false;
       const double back_in = s_exit - 1.0 + kBackInClear + kBackInRamp;
-      const double centre_out = back_in - kBackInRamp / 2.0;
+      const double centre_out =
+          back_in - kBackInRamp * std::max(in_lane, 0.0) / std::abs(profile.offset);
       if (!OncomingStopsBeyond(ego_front, v0, v_pull, arc_[profile.full_start] + ego.length / 2.0,
                                v_max, centre_out, back_in, s_actor - actor.length / 2.0, -along)) {
         return false;

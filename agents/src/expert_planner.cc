@@ -72,7 +72,8 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   if (bypass_.offset != 0.0) {
     // Pulling out from close behind the obstacle: slowly, so the car turns within the ramp.
     const bool pulling_out = follower_.index() < bypass_.full_start && emergency_.is_null();
-    desired_speed = std::min(desired_speed, pulling_out ? 3.0 : params_.bypass_speed);
+    desired_speed =
+        std::min(desired_speed, pulling_out ? PullOutSpeed(bypass_) : params_.bypass_speed);
   }
   desired_speed = std::min(desired_speed, emergency_wait_speed_);
   if (params_.slow_when_occluded && params_.react_to_actors) {
@@ -104,6 +105,13 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   // A gap taken across or into other traffic is driven through briskly (expert_junction.cc).
   // Not when something ahead (a leader, a red light) already holds the ego back.
   if (gap_.committed && acceleration > 0.0 && speed < desired_speed - 0.5 &&
+      acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1) {
+    acceleration = std::max(acceleration, expert::kGoAcceleration);
+  }
+  // A pass around obstacles through a gap in the traffic of the lane it uses is driven briskly,
+  // as its gap check (BypassIsClear) counts on; not when something ahead holds the ego back.
+  if (bypass_.offset != 0.0 && !bypass_cluster_.empty() && passing_.empty() &&
+      emergency_.is_null() && acceleration > 0.0 && speed < desired_speed - 0.5 &&
       acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1) {
     acceleration = std::max(acceleration, expert::kGoAcceleration);
   }

@@ -119,5 +119,57 @@ TEST_F(ExpertBypassTest, KeepsRightOfOncomingCarsOverTheCentreLine) {
   EXPECT_EQ(max_brake, 0.0);    // no stopping for a car that will pass beside
 }
 
+// AccidentTwoWays: the gap check counts the ego's own time to get past the obstacle and back.
+// An oncoming car that will not brake for it (background traffic) 90 m away would meet it
+// beside the obstacle; one 250 m away leaves time enough.
+TEST_F(ExpertBypassTest, PassesOnlyThroughAGapItCanDriveThrough) {
+  for (const double distance : {90.0, 250.0}) {
+    actors_ = {Still(1, 30.0, -1.0, 4.5, 1.9)};  // a crashed car, right of the lane centre
+    ActorView oncoming = Still(2, 15.0 + distance, 3.5, 4.5, 1.9);
+    oncoming.pose.heading = std::numbers::pi;
+    oncoming.velocity = {-13.89, 0.0};
+    oncoming.background = true;
+    actors_.push_back(oncoming);
+    ExpertPlanner expert;
+    expert.Reset(0);
+    int tick = 0;
+    VehicleControl control;
+    double min_steer = 1.0;
+    for (int k = 0; k < 60; ++k, ++tick) {
+      actors_[1].pose.position.x = 15.0 + distance - 13.89 * 0.05 * k;  // stopped at 3 s
+      observation_.time = 0.05 * tick;
+      control = expert.Step(observation_);
+      min_steer = std::min(min_steer, control.steer);
+    }
+    if (distance < 100.0) {
+      EXPECT_GT(min_steer, -0.01) << "pulled out in front of a car " << distance << " m away";
+    } else {
+      EXPECT_LT(control.steer, -0.05) << "no pass with the next car " << distance << " m away";
+    }
+  }
+}
+
+// Once it has pulled out, the pass is driven off briskly: it drives off harder than on a free
+// lane at the same speed, so that it is back in its lane before the next oncoming car.
+TEST_F(ExpertBypassTest, DrivesAPassBriskly) {
+  actors_ = {Still(1, 30.0, -1.0, 4.5, 1.9)};
+  ExpertPlanner expert;
+  expert.Reset(0);
+  int tick = 0;
+  ASSERT_LT(Hold(expert, 60, &tick).steer, -0.05);  // the pass has begun
+  // Moving along at 4 m/s, fully out, beside the obstacle (a kinematic jump is enough here).
+  observation_.ego.pose = {{28.0, 3.0}, 0.0};
+  observation_.ego.velocity = {4.0, 0.0};
+  const VehicleControl passing = Hold(expert, 1, &tick);
+  ExpertPlanner free_lane;
+  free_lane.Reset(0);
+  actors_.clear();
+  observation_.ego.pose = {{28.0, 0.0}, 0.0};
+  int free_tick = 0;
+  const VehicleControl free = Hold(free_lane, 1, &free_tick);
+  EXPECT_GT(passing.throttle, free.throttle + 0.05);
+  EXPECT_EQ(passing.brake, 0.0);
+}
+
 }  // namespace
 }  // namespace loopbench::agents
