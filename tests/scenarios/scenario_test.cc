@@ -398,6 +398,37 @@ TEST(ScenarioEngine, ParkingExitCarBesideTheEgoStartsFromStandstill) {
   EXPECT_LT(start.ToLocal(later->pose.position).x, (4.89 + later->length) / 2.0);
 }
 
+TEST(ScenarioEngine, CrossingBicycleFlowRidesTheBikeLaneAcrossTheEgosTurn) {
+  // The cyclists rode the ego's exit car lane (the flow was planned on driving lanes): they must
+  // stay on bike lanes, from the far side of the junction through it, across the ego's route.
+  ScenarioRun run(kSuites / "bench2drive220/CrossingBicycleFlow_1.yaml");
+  const Vec2 source{run.episode().Parameter("start_actor_flow_x"),
+                    run.episode().Parameter("start_actor_flow_y")};
+  bool before_junction = false;
+  bool past_junction = false;
+  for (int i = 0; i < 20 * 20 && !run.episode().ended(); ++i) {
+    run.Drive(i < 20 ? 8.0 : 0.0, 0.05);  // past the trigger, then wait before the junction
+    for (const auto& actor : run.episode().actors()) {
+      if (!actor.visible || !actor.name.starts_with("flow")) continue;
+      const auto bike = run.network().NearestLane(actor.pose, routes::LaneType::kBike);
+      ASSERT_TRUE(bike.has_value());
+      EXPECT_LT(bike->distance, 0.5) << actor.name << " at (" << actor.pose.position.x << ", "
+                                     << actor.pose.position.y << ") is off the bike lanes";
+      before_junction = before_junction || actor.pose.position.x > 215.0;
+      past_junction = past_junction || actor.pose.position.x < 185.0;
+    }
+  }
+  EXPECT_TRUE(before_junction);
+  EXPECT_TRUE(past_junction);
+  // The ego's route crosses the cyclists' lane (the source's y) inside the junction.
+  bool crosses = false;
+  for (const auto& point : run.route().points) {
+    crosses = crosses || (std::fabs(point.pose.position.y - source.y) < 0.5 &&
+                          std::fabs(point.pose.position.x - 200.0) < 12.0);
+  }
+  EXPECT_TRUE(crosses);
+}
+
 TEST(ScenarioEngine, FlowCarsSpawnAtLeastTheMinimumGapFromEachOther) {
   // Prefilled flows (MergerIntoSlowTraffic_2 was refused mid-run: its source measured the gap from
   // the car nearest the sink and spawned onto the one nearest the source) and an ego that stops
