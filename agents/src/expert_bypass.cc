@@ -24,6 +24,8 @@ constexpr double kPullOutMax = 6.0;
 // m/s^2 the gap check counts on while pulling out and passing: Step drives a pass at
 // kGoAcceleration (3 m/s^2) unless something holds it back; the rest is margin.
 constexpr double kPassAcceleration = 2.0;
+// m/s^2 counted on when passing moving cyclists, which is driven at the IDM's pace.
+constexpr double kMoverPassAcceleration = 1.5;
 constexpr double kSlowCyclist = 5.0;        // m/s: slower cyclists in the lane are passed
 constexpr double kCyclistPassRange = 25.0;  // m: from this close
 constexpr double kAbortRoom = 5.0;  // m behind a cyclist within which a pass is no longer given up
@@ -400,7 +402,8 @@ void ExpertPlanner::PlanBypass(const Observation& observation, bool held) {
   }
 }
 
-double ExpertPlanner::PullOutSpeed(const LateralProfile& profile) const {
+double ExpertPlanner::PullOutSpeed(const LateralProfile& profile, bool passing_movers) const {
+  if (passing_movers) return kPullOutSpeed;
   // The lateral acceleration of a shift grows with (speed / ramp length)^2.
   const double ramp = arc_[profile.full_start] - arc_[profile.ramp_in_start];
   return std::clamp(kPullOutSpeed * ramp / kPullOutRamp, kPullOutSpeed, kPullOutMax);
@@ -413,21 +416,21 @@ bool ExpertPlanner::BypassIsClear(const Observation& observation, const LateralP
   const size_t start = follower_.index();
   const double s_ego = arc_[start];
   const double s_exit = arc_[profile.full_end];
-  // Time to reach the exit accelerating at kPassAcceleration: up to the pull-out speed until
-  // the full shift (Step's cap), then up to the bypass speed.
-  const double v0 = std::max(ego.forward_speed(), 0.0);
-  const double v_max = std::max(params_.bypass_speed, v0);
-  const double pull_out = std::max(0.0, std::min(arc_[profile.full_start], s_exit) - s_ego);
-  const double v_pull = std::max(PullOutSpeed(profile), v0);
-  const double t_pull = TravelTime(pull_out, v0, kPassAcceleration, v_pull);
-  const double v_full = std::min(v_pull, std::sqrt(v0 * v0 + 2.0 * kPassAcceleration * pull_out));
-  const double t_exit =
-      t_pull + TravelTime(s_exit - s_ego - pull_out, v_full, kPassAcceleration, v_max);
-  const size_t first = start > 40 ? start - 40 : 0;
-  const size_t last = IndexAt(arc_, s_exit + 150.0) + 1;
   const auto& actors = *observation.actors;
   const bool passing_movers = std::any_of(cluster.begin(), cluster.end(),
                                           [&](size_t c) { return Norm(actors[c].velocity) > 0.3; });
+  // Time to reach the exit accelerating at kPassAcceleration: up to the pull-out speed until
+  // the full shift (Step's cap), then up to the bypass speed.
+  const double accel = passing_movers ? kMoverPassAcceleration : kPassAcceleration;
+  const double v0 = std::max(ego.forward_speed(), 0.0);
+  const double v_max = std::max(params_.bypass_speed, v0);
+  const double pull_out = std::max(0.0, std::min(arc_[profile.full_start], s_exit) - s_ego);
+  const double v_pull = std::max(PullOutSpeed(profile, passing_movers), v0);
+  const double t_pull = TravelTime(pull_out, v0, accel, v_pull);
+  const double v_full = std::min(v_pull, std::sqrt(v0 * v0 + 2.0 * accel * pull_out));
+  const double t_exit = t_pull + TravelTime(s_exit - s_ego - pull_out, v_full, accel, v_max);
+  const size_t first = start > 40 ? start - 40 : 0;
+  const size_t last = IndexAt(arc_, s_exit + 150.0) + 1;
   for (size_t a = 0; a < actors.size(); ++a) {
     if (std::find(cluster.begin(), cluster.end(), a) != cluster.end()) continue;
     const ActorView& actor = actors[a];

@@ -83,8 +83,9 @@ class ExpertPlanner final : public Planner {
   /// them and oncoming traffic no longer leaves the gap.
   void KeepBypassPastMovers(const Observation& observation);
   /// Whether traffic other than the obstacles leaves room for the pass in `profile`.
-  /// m/s: the speed cap while shifting out along `profile`, for its ramp's length.
-  double PullOutSpeed(const LateralProfile& profile) const;
+  /// m/s: the speed cap while shifting out along `profile`, for its ramp's length (the
+  /// cautious one when passing moving cyclists).
+  double PullOutSpeed(const LateralProfile& profile, bool passing_movers) const;
   bool BypassIsClear(const Observation& observation, const LateralProfile& profile,
                      const std::vector<size_t>& cluster) const;
   double IdmAcceleration(double speed, double desired_speed, const Leader& leader) const;
