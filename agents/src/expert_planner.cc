@@ -72,8 +72,9 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   if (bypass_.offset != 0.0) {
     // Pulling out from close behind the obstacle: slowly, so the car turns within the ramp.
     const bool pulling_out = follower_.index() < bypass_.full_start && emergency_.is_null();
-    desired_speed =
-        std::min(desired_speed, pulling_out ? PullOutSpeed(bypass_, !passing_.empty()) : params_.bypass_speed);
+    const double cap =
+        pulling_out ? PullOutSpeed(bypass_, !passing_.empty()) : params_.bypass_speed;
+    desired_speed = std::min(desired_speed, cap);
   }
   desired_speed = std::min(desired_speed, emergency_wait_speed_);
   if (params_.slow_when_occluded && params_.react_to_actors) {
