@@ -101,8 +101,7 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     nearer(conflict);
   }
   // Keeping ahead of a merging car that will not brake for the ego outranks the curve speed.
-  double acceleration =
-      IdmAcceleration(speed, std::max(desired_speed, merge_keep_speed_), leader);
+  double acceleration = IdmAcceleration(speed, std::max(desired_speed, merge_keep_speed_), leader);
   // A gap taken across or into other traffic is driven through briskly (expert_junction.cc).
   // Not when something ahead (a leader, a red light) already holds the ego back.
   if (gap_.committed && acceleration > 0.0 && speed < desired_speed - 0.5 &&

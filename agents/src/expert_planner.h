@@ -144,9 +144,9 @@ class ExpertPlanner final : public Planner {
   std::vector<ActorId> merge_joining_;   ///< Vehicles joining the route ahead (expert_merge.cc).
   std::vector<ActorId> merge_flow_;      ///< All cars of the active merge, front first.
   bool merge_active_{false};
-  double merge_floor_{-1e9};             ///< m/s^2 the ego keeps at least while merging ahead.
-  double merge_keep_speed_{0.0};         ///< m/s to keep ahead of a car that will not brake.
-  double merge_arc_{0.0};                ///< m of arc where the merge's first join is.
+  double merge_floor_{-1e9};                ///< m/s^2 the ego keeps at least while merging ahead.
+  double merge_keep_speed_{0.0};            ///< m/s to keep ahead of a car that will not brake.
+  double merge_arc_{0.0};                   ///< m of arc where the merge's first join is.
   std::optional<ActorId> merge_gap_front_;  ///< Front car of the gap chosen last tick.
   std::vector<ActorId> merge_followers_;    ///< Flow cars following close on the last tick.
 };
