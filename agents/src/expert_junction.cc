@@ -42,6 +42,41 @@ constexpr double kOncomingLateral = 4.0;  // m from the route: on the ego's road
 constexpr double kMaxPredictedTurn = std::numbers::pi / 2.0;  // rad over the prediction
 constexpr double kSameWay = 0.5;      // rad: a path ending this close to the route's heading joins
 constexpr double kJoinLength = 10.0;  // m of route a joining path must run along
+// A car going the ego's way in the next lane, where the ego turns off at a junction ahead: a
+// SUMO car going straight may change into the ego's lane at the junction's entry (in one tick,
+// as seen on town01_grid), into the ego's rear still in that lane; the ego gets out briskly.
+constexpr double kNextLaneMin = 2.0;     // m from the route: beside the ego's lane, not in it
+constexpr double kNextLaneMax = 5.0;     // m from the route: the next lane, no farther
+constexpr double kTurnOff = 0.6;         // rad from the car's heading: the route has left its way
+constexpr double kTurnLookahead = 25.0;  // m ahead where such a turn counts
+constexpr double kCutMargin = 1.0;       // m kept between the car's front and the ego's rear
+
+/// Whether a car in the next lane, at route arc `s_actor` m (its centre projected on the
+/// route), would reach the ego's rear before the ego, driving off as `go` says, has turned out
+/// of the lane the car may change into: the place where the route turns off kTurnOff from the
+/// car's heading, inside a junction, plus half the ego's length.
+bool CutsIntoTurn(const std::vector<RoutePoint>& points, const std::vector<double>& arc,
+                  double s_ego, double ego_half_length, double heading, double speed,
+                  double acceleration, double s_actor, double actor_length,
+                  const expert::GoProfile& go) {
+  if (s_actor > s_ego + ego_half_length) return false;  // ahead of the ego: not from behind
+  double s_leave = -1.0;
+  for (size_t i = IndexAt(arc, s_ego); i < points.size() && arc[i] < s_ego + kTurnLookahead; ++i) {
+    if (points[i].in_junction && std::abs(WrapAngle(points[i].pose.heading - heading)) > kTurnOff) {
+      s_leave = arc[i] + ego_half_length;
+      break;
+    }
+  }
+  if (s_leave < 0.0) return false;
+  const double a = std::max(acceleration, 0.0);
+  for (double t = 0.0; t <= kHoldHorizon + 1e-9; t += kPredictionStep) {
+    const double s_centre = go.At(t);
+    if (s_centre >= s_leave) return false;  // out of the lane first
+    const double front = s_actor + actor_length / 2.0 + speed * t + 0.5 * a * t * t;
+    if (front + kCutMargin >= s_centre - ego_half_length) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -239,6 +274,12 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
       // InvadingTurn): standing still in its way is no way to let it pass.
       oncoming = p.found && !points[p.index].in_junction &&
                  std::abs(p.local.y) < kOncomingLateral && relative > kOncomingAngle;
+      if (speed >= 0.5 && p.found && actor.background && relative < kSameWay &&
+          std::abs(p.local.y) > kNextLaneMin && std::abs(p.local.y) < kNextLaneMax &&
+          CutsIntoTurn(points, arc_, s_ego, ego_half_length, track.heading, track.speed,
+                       track.acceleration, arc_[p.index] + p.local.x, actor.length, go)) {
+        gap_.clearing = true;
+      }
     }
     // Passing obstacles in its lane: the pass's own gap check counts on an oncoming scenario
     // car braking for the ego (expert_bypass.cc); yielding to it here would strand the ego.
