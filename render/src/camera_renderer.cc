@@ -303,6 +303,15 @@ struct CameraRenderer::Impl {
     }
   }
 
+  // The benchmarks' references (the floor and the one flat layer): the whole target cleared.
+  void BindAndClearForBenchmark(const CameraSpec& camera) {
+    BindTarget(camera.width, camera.height);
+    glViewport(0, 0, camera.width, camera.height);
+    glScissor(0, 0, camera.width, camera.height);
+    glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
   // Binds the framebuffer of exactly width x height, made on first use.
   void BindTarget(int width, int height) {
     for (const Target& target : targets) {
@@ -684,11 +693,7 @@ void CameraRenderer::RenderClearOnly(const std::vector<CameraSpec>& rig,
   for (std::size_t c = 0; c < rig.size(); ++c) {
     const CameraSpec& camera = rig[c];
     m.Start(camera, images[c]);
-    m.BindTarget(camera.width, camera.height);
-    glViewport(0, 0, camera.width, camera.height);
-    glScissor(0, 0, camera.width, camera.height);
-    glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m.BindAndClearForBenchmark(camera);
     m.ReadColour(images[c], c);
   }
 }
@@ -725,11 +730,7 @@ void CameraRenderer::RenderFlatLayer(const std::vector<CameraSpec>& rig,
   for (std::size_t c = 0; c < rig.size(); ++c) {
     const CameraSpec& camera = rig[c];
     m.Start(camera, images[c]);
-    m.BindTarget(camera.width, camera.height);
-    glViewport(0, 0, camera.width, camera.height);
-    glScissor(0, 0, camera.width, camera.height);
-    glClearColor(0.5f, 0.6f, 0.7f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m.BindAndClearForBenchmark(camera);
     glDrawArrays(GL_TRIANGLES, 0, 6);
     m.ReadColour(images[c], c);
   }

@@ -79,6 +79,15 @@ int AdjacentLane(const routes::RoadNetwork& network, int lane, int step) {
   return network.FindLane(l.edge_id + "_" + std::to_string(index));
 }
 
+const routes::Connection* StraightOnConnection(const routes::RoadNetwork& network, int lane) {
+  const auto connections = network.ConnectionsFrom(lane);
+  if (connections.empty()) return nullptr;
+  for (const auto* connection : connections) {
+    if (connection->direction == 's') return connection;
+  }
+  return connections.front();
+}
+
 std::vector<Vec2> FollowLane(const routes::RoadNetwork& network, int lane, double s,
                              double length) {
   std::vector<Vec2> points;
@@ -95,15 +104,8 @@ std::vector<Vec2> FollowLane(const routes::RoadNetwork& network, int lane, doubl
       points.push_back(l.shape[i]);
     }
     from = 0.0;
-    const auto connections = network.ConnectionsFrom(current);
-    if (connections.empty()) break;
-    const routes::Connection* next = connections.front();
-    for (const auto* connection : connections) {
-      if (connection->direction == 's') {
-        next = connection;
-        break;
-      }
-    }
+    const routes::Connection* next = StraightOnConnection(network, current);
+    if (next == nullptr) break;
     if (next->via_lane >= 0 && next->via_lane != current) {
       const routes::Lane& via = network.lanes()[static_cast<size_t>(next->via_lane)];
       for (const Vec2& p : via.shape) {

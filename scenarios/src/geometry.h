@@ -44,6 +44,10 @@ LanePoint ProjectOnLane(const routes::RoadNetwork& network, int lane, Vec2 p);
 /// The lane next to `lane` on the same edge, one step right (-1) or left (+1), or -1.
 int AdjacentLane(const routes::RoadNetwork& network, int lane, int step);
 
+/// The connection a lane's traffic takes straight on ('s'), else its first one; nullptr at a
+/// dead end.
+const routes::Connection* StraightOnConnection(const routes::RoadNetwork& network, int lane);
+
 /// Follows `lane` from arc length s, through connections (straight first), for `length` m.
 std::vector<Vec2> FollowLane(const routes::RoadNetwork& network, int lane, double s, double length);
 

@@ -966,15 +966,8 @@ struct ScenarioEpisode::Impl {
       append(l.shape, from, kInf);
       crossed = crossed || l.internal;
       from = 0.0;
-      const auto connections = network.ConnectionsFrom(lane);
-      if (connections.empty()) break;
-      const routes::Connection* next = connections.front();
-      for (const auto* connection : connections) {
-        if (connection->direction == 's') {
-          next = connection;
-          break;
-        }
-      }
+      const routes::Connection* next = StraightOnConnection(network, lane);
+      if (next == nullptr) break;
       if (next->via_lane >= 0 && next->via_lane != lane) {
         append(network.lanes()[static_cast<size_t>(next->via_lane)].shape, 0.0, kInf);
         crossed = true;
