@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "expert_planner.h"
+#include "expert_scene.h"
 
 namespace loopbench::agents {
 namespace {
@@ -36,19 +37,10 @@ struct Outcome {
 /// the ego starts at x = `ego_start` m at `ego_speed` m/s.
 Outcome RunCrossing(double flow_speed, double spacing, double first_ahead, double duration,
                     double ego_start = kEgoStart, double ego_speed = 0.0) {
-  DenseRoute route;
-  for (int i = 0; i <= 200; ++i) {
-    route.points.push_back(
-        {{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, 13.89});
-  }
-  std::vector<ActorView> actors;
-  std::vector<StopLine> stop_lines;
-  std::vector<SignalState> signals;
-  Observation observation;
-  observation.dense_route = &route;
-  observation.actors = &actors;
-  observation.stop_lines = &stop_lines;
-  observation.signals = &signals;
+  test_scene::ExpertScene scene;
+  scene.route = test_scene::StraightRoute(200);
+  std::vector<ActorView>& actors = scene.actors;
+  Observation& observation = scene.observation;
 
   ExpertPlanner expert;
   expert.Reset(0);

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "expert_planner.h"
+#include "expert_scene.h"
 
 namespace loopbench::agents {
 namespace {
@@ -85,14 +86,10 @@ Outcome RunMerge(const DenseRoute& route, const Traffic& traffic, double start, 
         arc.size() - 1);
     return route.points[i].pose;
   };
-  std::vector<ActorView> actors;
-  std::vector<StopLine> stop_lines;
-  std::vector<SignalState> signals;
-  Observation observation;
-  observation.dense_route = &route;
-  observation.actors = &actors;
-  observation.stop_lines = &stop_lines;
-  observation.signals = &signals;
+  test_scene::ExpertScene scene;
+  scene.route = route;
+  std::vector<ActorView>& actors = scene.actors;
+  Observation& observation = scene.observation;
   ExpertPlanner expert(params);
   expert.Reset(0);
   double s = start;

@@ -10,6 +10,7 @@
 #include "loopbench/common/error.h"
 
 #include "baseline_planners.h"
+#include "expert_scene.h"
 
 namespace loopbench::agents {
 namespace {
@@ -17,10 +18,7 @@ namespace {
 class ExpertTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    for (int i = 0; i <= 300; ++i) {
-      route_.points.push_back(
-          {{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, 13.89});
-    }
+    route_ = test_scene::StraightRoute(300);
     observation_.dense_route = &route_;
     observation_.actors = &actors_;
     observation_.stop_lines = &stop_lines_;
