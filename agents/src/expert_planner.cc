@@ -12,6 +12,11 @@ namespace loopbench::agents {
 
 using expert::IndexAt;
 
+namespace {
+// m/s^2 counted on to stop at a red that came with the front already over the line.
+constexpr double kRedOverLineBraking = 6.0;
+}  // namespace
+
 void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   follower_ = RouteFollower{};
   bypass_ = LateralProfile{};
@@ -183,15 +188,29 @@ ExpertPlanner::Leader ExpertPlanner::FindLeader(const Observation& observation) 
       if (state != SignalState::kRed && state != SignalState::kYellow) continue;
       const Vec2 middle = (line.left + line.right) * 0.5;
       if (Distance(middle, ego.pose.position) > params_.horizon + 10.0) continue;
-      double arc = 0.0;
-      for (size_t i = start; i < points.size() && arc < params_.horizon; ++i) {
-        if (i > start) arc += Distance(points[i - 1].pose.position, points[i].pose.position);
+      // From a little behind the ego's centre: a line its front is over may be behind it.
+      const size_t back = IndexAt(arc_, arc_[start] - ego_half_length);
+      double arc = arc_[back] - arc_[start];
+      for (size_t i = back; i < points.size() && arc < params_.horizon; ++i) {
+        if (i > back) arc += Distance(points[i - 1].pose.position, points[i].pose.position);
         const bool aligned =
             std::abs(WrapAngle(points[i].pose.heading - line.lane_heading)) < std::numbers::pi / 4;
         if (!aligned || Distance(points[i].pose.position, middle) > 2.0) continue;
         const double gap = arc + ego_offset - ego_half_length - 0.5;
         // Already over the line, or a yellow we cannot stop for comfortably: go on.
         const bool catchable = gap > speed * speed / (2.0 * 4.0);
+        // A red that comes (with no yellow, as Bench2Drive's light freezer sets it) with the
+        // front over the line: stop there if it can before its rear part crosses, which is
+        // what running the light counts (CARLA's RunningRedLightTest tests a segment from 0.8
+        // of the half length behind the centre to 1 m behind the rear).
+        const double front_to_line =
+            arc + points[i].pose.ToLocal(middle).x + ego_offset - ego_half_length;
+        const double tail_room = front_to_line + 1.8 * ego_half_length - 0.5;  // 0.5 m to spare
+        const bool stoppable = tail_room > speed * speed / (2.0 * kRedOverLineBraking);
+        if (state == SignalState::kRed && gap <= -0.5 && stoppable) {
+          leader = {0.0, 0.0};
+          break;
+        }
         if (gap > -0.5 && (state == SignalState::kRed || catchable)) {
           if (gap < leader.gap) leader = {std::max(gap, 0.0), 0.0};
         }

@@ -63,3 +63,8 @@ loopbench_add_test(agents_process_camera_loop_test SOURCES process_camera_loop_t
   DEPS loopbench::runner loopbench::agents loopbench::scenarios LABEL integration)
 target_compile_definitions(agents_process_camera_loop_test PRIVATE
   ${LOOPBENCH_AGENT_TEST_DEFINITIONS})
+
+# The expert at a light that turns red with its front already over the stop line.
+loopbench_add_test(agents_expert_lights_test SOURCES expert_lights_test.cc
+  DEPS loopbench::agents LABEL unit)
+target_include_directories(agents_expert_lights_test PRIVATE ${CMAKE_SOURCE_DIR}/agents/src)
