@@ -392,7 +392,6 @@ class StaticBuilder {
   }
 
   void Buildings() {
-    MeshBuilder& mesh = At(kObjects);
     for (const routes::Lane& lane : network_.lanes()) {
       if (lane.type != routes::LaneType::kSidewalk || lane.internal || lane.length < 12.0) {
         continue;
@@ -425,6 +424,12 @@ class StaticBuilder {
         }
         if (!clear) continue;
         buildings_.push_back(footprint);
+        // Each building its own draw range (roof cap first: a kSmall feature) and its windows
+        // another, so that a camera culls the buildings that nearer ones hide one by one.
+        MeshBuilder& mesh = building_mesh_;
+        BuildingRanges ranges;
+        ranges.first = mesh.vertices().size();
+        ranges.windows_first = window_mesh_.vertices().size();
         const double height = floors * 3.2 + 0.6;
         const Rgb facade = Pick(random_, {{170, 160, 145},
                                           {150, 120, 100},
@@ -432,6 +437,10 @@ class StaticBuilder {
                                           {120, 110, 105},
                                           {165, 140, 110},
                                           {140, 150, 155}});
+        mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding, Shading::kLit,
+                         Detail::kSmall);
+        mesh.Box(footprint.pose, frontage - 0.6, depth - 0.6, height, height + 0.4);
+        ranges.small = mesh.vertices().size() - ranges.first;
         mesh.SetMaterial(facade, SemanticClass::kBuilding);
         mesh.Box(footprint.pose, frontage, depth, 0.0, height);
         Occluder occluder;
@@ -443,17 +452,17 @@ class StaticBuilder {
           occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
         }
         occluders_.push_back(occluder);
-        mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding, Shading::kLit,
-                         Detail::kSmall);
-        mesh.Box(footprint.pose, frontage - 0.6, depth - 0.6, height, height + 0.4);
         Windows(footprint, floors);
+        ranges.count = mesh.vertices().size() - ranges.first;
+        ranges.windows_count = window_mesh_.vertices().size() - ranges.windows_first;
+        building_ranges_.push_back(ranges);
       }
     }
   }
 
   // One window band per floor and face; some glow at night.
   void Windows(const Footprint& footprint, double floors) {
-    MeshBuilder& mesh = At(kDetail);
+    MeshBuilder& mesh = window_mesh_;
     const Pose2& pose = footprint.pose;
     struct Face {
       double along, across;  // half extents: along the face, and the face's offset
@@ -593,25 +602,30 @@ class StaticBuilder {
              end->first.ty == first->first.ty) {
         ++end;
       }
-      DrawRange tile{scene.vertices.size(), 0, {}};
-      for (const Detail detail : {Detail::kThin, Detail::kSmall, Detail::kAny}) {
-        for (auto it = first; it != end; ++it) {
-          const auto& [key, vertices] = *it;
-          if (key.layer == kDetail || key.layer == kLight) continue;
-          for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
-            if (detail_of(key, vertices[i]) != detail) continue;
-            for (std::size_t k = i; k < i + 3; ++k) {
-              scene.vertices.push_back(vertices[k]);
-              scene.vertices.back().detail = detail;
-              tile.bounds.Add(vertices[k].x, vertices[k].y, vertices[k].z);
+      // Two ranges per tile: its objects (trees), then the flat rest (roads, paint, sidewalks,
+      // ground), whose low box nearer buildings hide far more often than the tile's whole box.
+      for (const bool objects : {true, false}) {
+        DrawRange tile{scene.vertices.size(), 0, {}};
+        for (const Detail detail : {Detail::kThin, Detail::kSmall, Detail::kAny}) {
+          for (auto it = first; it != end; ++it) {
+            const auto& [key, vertices] = *it;
+            if (key.layer == kDetail || key.layer == kLight) continue;
+            if ((key.layer == kObjects) != objects) continue;
+            for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
+              if (detail_of(key, vertices[i]) != detail) continue;
+              for (std::size_t k = i; k < i + 3; ++k) {
+                scene.vertices.push_back(vertices[k]);
+                scene.vertices.back().detail = detail;
+                tile.bounds.Add(vertices[k].x, vertices[k].y, vertices[k].z);
+              }
+              tile.count += 3;
+              if (detail == Detail::kThin) tile.thin += 3;
+              if (detail == Detail::kSmall) tile.small += 3;
             }
-            tile.count += 3;
-            if (detail == Detail::kThin) tile.thin += 3;
-            if (detail == Detail::kSmall) tile.small += 3;
           }
         }
+        if (tile.count > 0) scene.tiles.push_back(tile);
       }
-      if (tile.count > 0) scene.tiles.push_back(tile);
       first = end;
     }
     for (const auto& [key, vertices] : buckets) {
@@ -620,6 +634,26 @@ class StaticBuilder {
       for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
       scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
       scene.detail_tiles.push_back(tile);
+    }
+    const std::vector<Vertex>& walls = building_mesh_.vertices();
+    const std::vector<Vertex>& panes = window_mesh_.vertices();
+    for (const BuildingRanges& b : building_ranges_) {
+      DrawRange building{scene.vertices.size(), b.count, {}};
+      building.small = b.small;
+      for (std::size_t i = b.first; i < b.first + b.count; ++i) {
+        Vertex vertex = walls[i];
+        vertex.detail = i < b.first + b.small ? Detail::kSmall : Detail::kAny;
+        building.bounds.Add(vertex.x, vertex.y, vertex.z);
+        scene.vertices.push_back(vertex);
+      }
+      scene.buildings.push_back(building);
+      if (b.windows_count == 0) continue;
+      DrawRange windows{scene.vertices.size(), b.windows_count, {}};
+      for (std::size_t i = b.windows_first; i < b.windows_first + b.windows_count; ++i) {
+        windows.bounds.Add(panes[i].x, panes[i].y, panes[i].z);
+        scene.vertices.push_back(panes[i]);
+      }
+      scene.detail_tiles.push_back(windows);
     }
     for (const auto& [key, vertices] : buckets) {
       if (key.layer != kLight) continue;
@@ -635,6 +669,12 @@ class StaticBuilder {
   RandomStream random_;
   MeshBuilder layers_[kLayerCount];
   std::vector<Footprint> buildings_;
+  struct BuildingRanges {
+    std::size_t first{0}, count{0}, small{0};        // of building_mesh_
+    std::size_t windows_first{0}, windows_count{0};  // of window_mesh_
+  };
+  MeshBuilder building_mesh_, window_mesh_;
+  std::vector<BuildingRanges> building_ranges_;
   std::vector<Occluder> occluders_;
   Bounds ground_;
 };

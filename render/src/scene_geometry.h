@@ -125,9 +125,13 @@ struct StaticScene {
   std::vector<Occluder> occluders;  ///< Building boxes, for per-camera occlusion culling.
   std::vector<Vertex> vertices;
   std::vector<DrawRange> tiles;
-  std::vector<DrawRange> detail_tiles;  ///< Windows and lamps: drawn only near the camera.
-  std::vector<DrawRange> light_tiles;   ///< Street lamps' pools (kLightPool), night only.
-  Bounds ground;                        ///< Where the terrain is (empty when there is none).
+  /// One per building (its roof cap first, as `small`): culled one by one, drawn before the
+  /// tiles so that what they hide is depth-rejected.
+  std::vector<DrawRange> buildings;
+  /// Lamps per tile and each building's windows: drawn only near the camera.
+  std::vector<DrawRange> detail_tiles;
+  std::vector<DrawRange> light_tiles;  ///< Street lamps' pools (kLightPool), night only.
+  Bounds ground;                       ///< Where the terrain is (empty when there is none).
 };
 StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed);
 
