@@ -214,7 +214,8 @@ def generate():
         h = HEADINGS[heading]
         pts = [(sx, sy), (sx + h[0] * 140, sy + h[1] * 140)]
         w.write("VehicleOpensDoorTwoWays", i + 1, "town05_parking", pts, 12,
-                {"distance": w.u(37, 59), "frequency_min": w.u(30, 40), "frequency_max": w.u(89, 98), "flow_half_length": 60},
+                # The template's flow: the street's 30 km/h, from L = 1.5 v + 30 m = 75 m past the car.
+                {"distance": w.u(37, 59), "frequency_min": w.u(30, 40), "frequency_max": w.u(89, 98)},
                 "a parked car opens its door on town05_parking")
         w.write("ParkingCutIn", i + 1, "town05_parking", pts, 13, {"direction": "right"},
                 "a parked car pulls out on town05_parking")

@@ -8,7 +8,11 @@ parameters:
   direction: {default: right, unit: word}
   frequency_min: {default: 20, unit: m}   # B2D 30-40
   frequency_max: {default: 100, unit: m}  # B2D 89-98
-  flow_half_length: {default: 105, unit: m}
+  # OppositeActorFlow (catalogue 1.3): the cars drive at the ego's speed limit v, from L = 1.5 v
+  # [km/h] + 30 m beyond the reference. Defaults: the town05_parking road of the bench2drive220
+  # routes (30 km/h).
+  flow_speed: {default: 8.33, unit: m/s}
+  flow_half_length: {default: 75, unit: m}
 points:
   alongside: {from: trigger, s: $distance}
 actors:
@@ -29,7 +33,7 @@ behaviour:
         - actor_flow:
             source: {point: alongside, s: $flow_half_length, lane: opposite}
             sink: {point: alongside, s: -$flow_half_length, lane: opposite}
-            speed: 13.89
+            speed: $flow_speed
             gap: [$frequency_min, $frequency_max]
             brakes: true
 end: {ego_passed: {point: alongside, s: 50}}

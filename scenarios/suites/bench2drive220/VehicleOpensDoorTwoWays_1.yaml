@@ -9,4 +9,3 @@ parameters:
   distance: 58
   frequency_min: 37
   frequency_max: 95
-  flow_half_length: 60

@@ -9,4 +9,3 @@ parameters:
   distance: 50
   frequency_min: 38
   frequency_max: 98
-  flow_half_length: 60

@@ -9,4 +9,3 @@ parameters:
   distance: 40
   frequency_min: 32
   frequency_max: 94
-  flow_half_length: 60

@@ -9,4 +9,3 @@ parameters:
   distance: 48
   frequency_min: 31
   frequency_max: 95
-  flow_half_length: 60

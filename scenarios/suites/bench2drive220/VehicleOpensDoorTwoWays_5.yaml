@@ -9,4 +9,3 @@ parameters:
   distance: 57
   frequency_min: 33
   frequency_max: 93
-  flow_half_length: 60
