@@ -110,6 +110,151 @@ MergeGap ChooseGap(const std::vector<FlowCar>& cars, const MergeSituation& situa
   return gap(cars.size());
 }
 
+namespace {
+constexpr double kLaneChangeMinShift = 2.5;  // m sideways: a lane change, not a jog
+constexpr double kLaneChangeSlant = 0.08;    // m sideways per m of route: slanting across
+constexpr double kLaneChangeJoin = 5.0;      // m between two changes the same way that are one
+constexpr double kClearStep = 0.1;           // s between the lane change check's moments
+constexpr double kClearAfter = 3.0;          // s after the ego is across that are checked
+constexpr double kClearLateral = 0.2;        // m beyond the half widths: beside, not overlapping
+constexpr double kClearYieldGap = 2.0;       // m behind the ego to a car that brakes for it
+constexpr double kClearStartSpeed = 3.0;     // m/s: slower, the ego speeds up as it goes
+constexpr double kClearAcceleration = 2.0;   // m/s^2, likewise
+constexpr double kClearLateralAcceleration = 2.0;  // m/s^2 the curve speeds allow, a margin less
+constexpr double kSlotSpare = 2.0;                 // m a gap must have beyond the ego and margins
+constexpr double kSlotOpenRoad = 3.0;              // m past the margins ahead of / behind all cars
+constexpr double kSlotPlanAcceleration = 1.5;      // m/s^2 the ego matches a gap's speed with
+}  // namespace
+
+std::vector<RouteLaneChange> FindLaneChanges(const DenseRoute& route) {
+  const auto& points = route.points;
+  const auto lateral = [&](size_t k) {
+    return Dot(points[k].pose.position - points[k - 1].pose.position, points[k - 1].pose.Left());
+  };
+  const auto slanted = [&](size_t k, double sign) {
+    const double step = Distance(points[k].pose.position, points[k - 1].pose.position);
+    return !points[k].in_junction && !points[k - 1].in_junction && step > 1e-6 &&
+           sign * lateral(k) >= kLaneChangeSlant * step;
+  };
+  std::vector<RouteLaneChange> changes;
+  std::vector<double> arc(points.size(), 0.0);
+  for (size_t i = 1; i < points.size(); ++i) {
+    arc[i] = arc[i - 1] + Distance(points[i - 1].pose.position, points[i].pose.position);
+  }
+  size_t i = 1;
+  while (i < points.size()) {
+    const double sign = lateral(i) > 0.0 ? 1.0 : -1.0;
+    if (!slanted(i, sign)) {
+      ++i;
+      continue;
+    }
+    RouteLaneChange change{i - 1, i, 0.0};
+    while (change.end < points.size() && slanted(change.end, sign)) {
+      change.shift += lateral(change.end);
+      ++change.end;
+    }
+    --change.end;
+    i = change.end + 1;
+    if (!changes.empty() && changes.back().shift * change.shift > 0.0 &&
+        arc[change.start] - arc[changes.back().end] < kLaneChangeJoin) {
+      changes.back().end = change.end;
+      changes.back().shift += change.shift;
+    } else {
+      changes.push_back(change);
+    }
+  }
+  std::erase_if(changes,
+                [](const RouteLaneChange& c) { return std::abs(c.shift) < kLaneChangeMinShift; });
+  return changes;
+}
+
+bool LaneChangeIsClear(const std::vector<LaneCar>& cars, const LaneChangeManoeuvre& manoeuvre) {
+  const LaneChangeManoeuvre& m = manoeuvre;
+  // The cubic profile's sharpest bend (6 shift / distance^2) caps the speed across it.
+  const double bend = 6.0 * std::abs(m.shift - m.ego_d) / std::pow(std::max(m.distance, 1.0), 2);
+  const double bend_speed = std::sqrt(kClearLateralAcceleration / std::max(bend, 1e-6));
+  double v = std::min(std::max(m.ego_speed, 0.0), bend_speed);
+  const bool speeds_up = v < kClearStartSpeed;
+  const double top = std::min(std::max(m.top_speed, v), std::max(bend_speed, v));
+  double moved = std::max(m.done, 0.0);
+  double across_at = -1.0;
+  for (double t = 0.0; t < 60.0; t += kClearStep) {
+    const double u = std::clamp(moved / std::max(m.distance, 1.0), 0.0, 1.0);
+    const double d = m.ego_d + (m.shift - m.ego_d) * u * u * (3.0 - 2.0 * u);  // as planned
+    if (u >= 1.0 && across_at < 0.0) across_at = t;
+    if (across_at >= 0.0 && t > across_at + kClearAfter) return true;
+    const double s = m.ego_s + moved - std::max(m.done, 0.0);
+    for (const LaneCar& car : cars) {
+      if (std::abs(car.d - d) >= (car.width + m.ego_width) / 2.0 + kClearLateral) continue;
+      const double car_s = car.s + car.speed * t;
+      const double gap = std::abs(car_s - s) - (car.length + m.ego_length) / 2.0;
+      const double need = car_s >= s   ? FrontMargin(car.speed)
+                          : car.yields ? kClearYieldGap
+                                       : RearMargin(car.speed);
+      if (gap < need) return false;
+    }
+    if (speeds_up) v = std::min(top, v + kClearAcceleration * kClearStep);
+    moved += v * kClearStep;
+  }
+  return false;  // never across (standing still)
+}
+
+double SlotError(const LaneSlot& slot, double ego_s, double ego_speed) {
+  const double dv = slot.speed - ego_speed;
+  return slot.s - ego_s + dv * std::abs(dv) / (2.0 * kSlotPlanAcceleration);
+}
+
+LaneSlot ChooseLaneSlot(const std::vector<LaneCar>& cars, double ego_s, double ego_speed,
+                        double ego_length, std::optional<ActorId> keep) {
+  constexpr double kKeepBonus = 10.0;  // m a new gap must be better by than the one kept
+  std::vector<const LaneCar*> sorted;
+  for (const LaneCar& car : cars) sorted.push_back(&car);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const LaneCar* a, const LaneCar* b) { return a->s > b->s; });
+  const double half = ego_length / 2.0;
+  LaneSlot best;
+  double best_distance = 1e18;
+  LaneSlot kept;
+  double kept_distance = 1e18;
+  for (size_t k = 0; k <= sorted.size(); ++k) {
+    const LaneCar* front = k > 0 ? sorted[k - 1] : nullptr;
+    const LaneCar* rear = k < sorted.size() ? sorted[k] : nullptr;
+    const double lo =
+        rear == nullptr ? -1e18 : rear->s + rear->length / 2.0 + RearMargin(rear->speed) + half;
+    const double hi =
+        front == nullptr ? 1e18 : front->s - front->length / 2.0 - FrontMargin(front->speed) - half;
+    if (hi - lo < kSlotSpare) continue;
+    LaneSlot slot;
+    slot.found = front != nullptr && rear != nullptr;
+    if (front != nullptr && rear != nullptr) {
+      slot.s = (lo + hi) / 2.0;
+      slot.speed = std::min(front->speed, rear->speed);
+    } else if (rear != nullptr) {
+      slot.s = lo + kSlotOpenRoad;
+      slot.speed = rear->speed;
+    } else if (front != nullptr) {
+      slot.s = hi - kSlotOpenRoad;
+      slot.speed = front->speed;
+    } else {
+      slot.s = ego_s;
+      slot.speed = ego_speed;
+    }
+    slot.found = true;
+    if (rear != nullptr) slot.rear = rear->id;
+    const double distance = std::abs(SlotError(slot, ego_s, ego_speed));
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = slot;
+    }
+    if (keep.has_value() && slot.rear == *keep) {
+      kept = slot;
+      kept_distance = distance;
+    }
+  }
+  if (kept.found && kept_distance < best_distance + kKeepBonus) return kept;
+  return best;
+}
+
 }  // namespace expert
 
 namespace {
@@ -136,7 +281,9 @@ constexpr double kFollowerRange = 20.0;    // m behind: a non-yielding follower 
 }  // namespace
 
 bool ExpertPlanner::IsMergePartner(ActorId id) const {
-  return std::find(merge_joining_.begin(), merge_joining_.end(), id) != merge_joining_.end();
+  return std::find(merge_joining_.begin(), merge_joining_.end(), id) != merge_joining_.end() ||
+         std::find(lane_change_.cars.begin(), lane_change_.cars.end(), id) !=
+             lane_change_.cars.end();
 }
 
 bool ExpertPlanner::InMergeFlow(ActorId id) const {
@@ -145,6 +292,20 @@ bool ExpertPlanner::InMergeFlow(ActorId id) const {
 }
 
 double ExpertPlanner::MergeAcceleration(const Observation& observation, double desired_speed) {
+  // Moving across into a gap HoldLaneChange chose: its pace only (the merge logic would take
+  // background cars in the new lane for cars joining beside the ego, and brake for them).
+  if (lane_change_.mode == expert::LaneChangeState::Mode::kPlanned) {
+    merge_joining_.clear();
+    merge_flow_.clear();
+    merge_active_ = false;
+    merge_floor_ = -1e9;
+    merge_keep_speed_ = 0.0;
+    return lane_change_.acceleration;
+  }
+  return std::min(MergeGapAcceleration(observation, desired_speed), lane_change_.acceleration);
+}
+
+double ExpertPlanner::MergeGapAcceleration(const Observation& observation, double desired_speed) {
   merge_joining_.clear();
   merge_flow_.clear();
   merge_active_ = false;
@@ -168,6 +329,11 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
   const int steps = static_cast<int>(kJoinHorizon / kJoinStep);
   for (const ActorView& actor : *observation.actors) {
     if (actor.kind != ActorKind::kVehicle || actor.subtype == ActorSubtype::kBicycle) continue;
+    // The cars of the lanes a held lane change moves into are HoldLaneChange's.
+    if (std::find(lane_change_.cars.begin(), lane_change_.cars.end(), actor.id) !=
+        lane_change_.cars.end()) {
+      continue;
+    }
     const auto track_it = tracks_.find(actor.id);
     if (track_it == tracks_.end()) continue;
     const Track& track = track_it->second;
@@ -318,6 +484,250 @@ double ExpertPlanner::MergeAcceleration(const Observation& observation, double d
   const double acceleration = a * (1.0 - std::pow(speed / v0, 4)) -
                               a * std::pow(std::max(wanted, 0.0) / std::max(gap_m, 0.1), 2);
   return std::clamp(acceleration, -kMaxBraking, a);
+}
+
+namespace {
+constexpr double kDecisionTime = 2.0;   // s before the route's lane change it is decided
+constexpr double kDecisionMin = 20.0;   // m, likewise at least
+constexpr double kAcrossAlready = 0.8;  // m across from the old lane: the change has begun
+constexpr double kOtherLane = 1.6;      // m sideways from the old lane: a car in another one
+constexpr double kBeyondTarget = 2.0;   // m past the new lane's centre where cars count
+constexpr double kCarRange = 80.0;      // m ahead and behind where they count
+constexpr double kCarHeading = 0.6;     // rad from the lane's heading: going its way
+// m before a junction or the route's end where the ego is across: the curve speeds look 30 m
+// ahead, and a sharp junction must not slow the ego while it is still beside the lane it left.
+constexpr double kDeadlineMargin = 30.0;
+constexpr double kMinChangeDistance = 20.0;  // m of road a lane change takes at least
+// s a lane change takes: base plus per lane width moved across. With the smooth (cubic)
+// profile the curve speed then stays above the ego's speed (a 2.5 m/s^2 lateral limit).
+constexpr double kChangeTimeBase = 2.0;
+constexpr double kChangeTimePerLane = 1.5;
+constexpr double kSlotGain = 0.3;       // 1/s^2: acceleration per m of SlotError
+constexpr double kSlotSpeedGain = 0.8;  // 1/s: acceleration per m/s off its speed
+constexpr double kSlotBraking = 3.0;    // m/s^2 at most to line up
+constexpr double kStopMargin = 2.0;     // m before the last place to start across
+}  // namespace
+
+const Observation& ExpertPlanner::HoldLaneChange(const Observation& observation) {
+  using Mode = expert::LaneChangeState::Mode;
+  expert::LaneChangeState& state = lane_change_;
+  state.acceleration = 1e9;
+  state.cars.clear();
+  if (!params_.merge_into_gaps || !params_.react_to_actors || observation.dense_route == nullptr ||
+      observation.dense_route->points.size() < 2) {
+    return observation;
+  }
+  const DenseRoute& route = *observation.dense_route;
+  const auto& points = route.points;
+  if (state.route != &route || state.route_size != points.size()) {
+    state = {};
+    state.route = &route;
+    state.route_size = points.size();
+    state.changes = expert::FindLaneChanges(route);
+    state.arc.assign(points.size(), 0.0);
+    for (size_t i = 1; i < points.size(); ++i) {
+      state.arc[i] =
+          state.arc[i - 1] + Distance(points[i - 1].pose.position, points[i].pose.position);
+    }
+  }
+  const EgoState& ego = observation.ego;
+  const auto use_route = [&]() -> const Observation& {
+    if (state.mode == Mode::kHold || state.mode == Mode::kPlanned) arc_route_ = nullptr;
+    state.mode = Mode::kNone;
+    return observation;
+  };
+  // The ego's place on the route (the planned route has the same indices).
+  const size_t around = follower_.index();
+  const size_t first = around > 200 ? around - 200 : 0;
+  const expert::RouteProjection ego_at =
+      expert::Project(route, first, std::min(around + 200, points.size()), ego.pose.position);
+  const double s_ego = state.arc[ego_at.index] + ego_at.local.x;
+  while (state.next < state.changes.size()) {
+    const expert::RouteLaneChange& c = state.changes[state.next];
+    const double done_at = state.mode == Mode::kPlanned || state.mode == Mode::kHold
+                               ? state.plan_start + state.plan_distance
+                               : state.arc[c.end];
+    if (s_ego < done_at) break;
+    ++state.next;
+    use_route();
+  }
+  if (state.next >= state.changes.size() || observation.actors == nullptr) return use_route();
+  const expert::RouteLaneChange& change = state.changes[state.next];
+  // Sideways offset of the route from the old lane's centre line, by index.
+  const auto offset_at = [&](size_t i) {
+    if (i <= change.start) return 0.0;
+    if (i >= change.end) return change.shift;
+    double sum = 0.0;
+    for (size_t k = change.start + 1; k <= i; ++k) {
+      sum += Dot(points[k].pose.position - points[k - 1].pose.position, points[k - 1].pose.Left());
+    }
+    return sum;
+  };
+  const double speed = std::max(ego.forward_speed(), 0.0);
+  const double ego_d = ego_at.local.y + offset_at(ego_at.index);
+  if (state.mode == Mode::kNone) {
+    if (state.arc[change.start] - s_ego > std::max(kDecisionMin, kDecisionTime * speed)) {
+      return observation;
+    }
+  }
+  if (state.mode == Mode::kNone || state.mode == Mode::kRoute) {
+    if (std::abs(ego_d) > kAcrossAlready) {
+      state.mode = Mode::kRoute;  // already on its way across: the route's own change
+      return observation;
+    }
+  }
+  // By when the ego must be across: before the next junction, the next lane change or the end.
+  size_t deadline = change.end;
+  while (deadline + 1 < points.size() && !points[deadline].in_junction) ++deadline;
+  double deadline_arc = state.arc[deadline] - kDeadlineMargin;
+  if (state.next + 1 < state.changes.size()) {
+    deadline_arc = std::min(deadline_arc, state.arc[state.changes[state.next + 1].start]);
+  }
+  deadline_arc = std::max(deadline_arc, state.arc[change.end]);
+
+  // The cars in the lanes moved into (and across), in the old lane's frame.
+  const double sign = change.shift > 0.0 ? 1.0 : -1.0;
+  const size_t low = expert::IndexAt(state.arc, s_ego - kCarRange);
+  const size_t high = expert::IndexAt(state.arc, s_ego + kCarRange) + 1;
+  std::vector<expert::LaneCar> cars;
+  std::vector<expert::LaneCar> background;
+  for (const ActorView& actor : *observation.actors) {
+    if (actor.kind != ActorKind::kVehicle) continue;
+    const expert::RouteProjection at = expert::Project(route, low, high, actor.pose.position);
+    if (!at.found) continue;
+    const Pose2& lane = points[at.index].pose;
+    const double along = Dot(actor.velocity, lane.Forward());
+    const bool moving = Norm(actor.velocity) > 1.0;
+    if (moving && std::abs(WrapAngle(std::atan2(actor.velocity.y, actor.velocity.x) -
+                                     lane.heading)) > kCarHeading) {
+      continue;
+    }
+    expert::LaneCar car;
+    car.id = actor.id;
+    car.s = state.arc[at.index] + at.local.x;
+    car.d = at.local.y + offset_at(at.index);
+    car.speed = std::max(along, 0.0);
+    car.length = actor.length;
+    car.width = actor.width;
+    car.yields = actor.background;
+    const double across = sign * car.d;
+    if (across < kOtherLane || across > std::abs(change.shift) + kBeyondTarget) continue;
+    if (std::abs(car.s - s_ego) > kCarRange) continue;
+    // Background traffic brakes for the ego and waits for it: holding back for it would wait
+    // for good. It is only kept behind while moving across (below).
+    (car.yields ? background : cars).push_back(car);
+  }
+
+  const double lanes = std::abs(change.shift - ego_d) / params_.lane_width;
+  const double wanted_distance =
+      std::max(kMinChangeDistance, speed * (kChangeTimeBase + kChangeTimePerLane * lanes));
+  const double distance =
+      std::max(kMinChangeDistance, std::min(wanted_distance, deadline_arc - s_ego));
+  const double top_speed = std::max(points[ego_at.index].speed_limit, 1.0);
+  // A move across is checked again until the ego is a little way over (a car may have come).
+  constexpr double kAbortUntil = 0.3;  // m across from where it began
+  const bool may_abort =
+      state.mode == Mode::kPlanned && std::abs(ego_d - state.plan_from) < kAbortUntil;
+  if (state.mode != Mode::kPlanned || may_abort) {
+    expert::LaneChangeManoeuvre m;
+    m.ego_s = s_ego;
+    m.ego_d = state.mode == Mode::kPlanned ? state.plan_from : ego_d;
+    m.ego_speed = speed;
+    m.ego_length = ego.length;
+    m.ego_width = ego.width;
+    m.shift = change.shift;
+    if (state.mode == Mode::kPlanned) m.done = s_ego - state.plan_start;
+    m.distance =
+        state.mode == Mode::kPlanned ? state.plan_distance
+        : state.mode == Mode::kHold
+            ? distance
+            : std::max(state.arc[change.end] - std::max(s_ego, state.arc[change.start]), 1.0);
+    m.top_speed = top_speed;
+    for (const expert::LaneCar& car : cars) {
+      if (car.speed > 0.5) m.top_speed = std::min(m.top_speed, std::max(car.speed, 1.0));
+    }
+    const bool clear = expert::LaneChangeIsClear(cars, m);
+    if (clear && state.mode == Mode::kPlanned) {
+      // Still clear: go on across.
+    } else if (clear) {
+      if (state.mode == Mode::kNone || state.mode == Mode::kRoute) {
+        state.mode = Mode::kRoute;  // the route's own change has room
+        return observation;
+      }
+      state.mode = Mode::kPlanned;
+      state.plan_start = s_ego;
+      state.plan_distance = distance;
+      state.plan_from = ego_d;
+      state.deadline = deadline;
+      state.planned.points.clear();
+      arc_route_ = nullptr;
+    } else if (state.mode != Mode::kHold) {
+      state.mode = Mode::kHold;
+      state.plan_start = std::max(deadline_arc - kMinChangeDistance, state.arc[change.start]);
+      state.plan_distance = deadline_arc - state.plan_start;
+      state.plan_from = 0.0;
+      state.deadline = deadline;
+      state.planned.points.clear();
+      arc_route_ = nullptr;
+    }
+  }
+  // The route driven: the old lane up to plan_start, then across over plan_distance.
+  if (state.planned.points.empty()) {
+    state.planned = route;
+    for (size_t i = change.start + 1; i < points.size(); ++i) {
+      const double u = std::clamp(
+          (state.arc[i] - state.plan_start) / std::max(state.plan_distance, 1.0), 0.0, 1.0);
+      const double progress = u * u * (3.0 - 2.0 * u);  // smooth in and out
+      const double wanted = state.plan_from + (change.shift - state.plan_from) * progress;
+      const double move = wanted - offset_at(i);
+      if (std::abs(move) < 1e-9 && i >= change.end && progress >= 1.0) break;
+      state.planned.points[i].pose.position =
+          points[i].pose.position + points[i].pose.Left() * move;
+    }
+  }
+  for (const expert::LaneCar& car : cars) state.cars.push_back(car.id);
+
+  if (state.mode == Mode::kHold) {
+    // Line up with the gap nearest to the ego at its speed; stop short of the last place to
+    // start across if none has come by then.
+    const expert::LaneSlot slot =
+        expert::ChooseLaneSlot(cars, s_ego, speed, ego.length, state.slot);
+    state.slot = slot.rear;
+    double a = params_.max_acceleration;
+    if (slot.found && !cars.empty()) {
+      a = std::clamp(
+          kSlotGain * expert::SlotError(slot, s_ego, speed) + kSlotSpeedGain * (slot.speed - speed),
+          -kSlotBraking, params_.max_acceleration);
+    }
+    const double to_stop = state.plan_start - kStopMargin - s_ego;
+    if (to_stop < speed * speed / (2.0 * kSlotBraking) + kStopMargin) {
+      a = std::min(a, -speed * speed / (2.0 * std::max(to_stop, 0.3)));
+    }
+    state.acceleration = std::clamp(a, -kMaxBraking, params_.max_acceleration);
+    if (to_stop < kStopMargin) state.acceleration = std::min(state.acceleration, -kSlotBraking);
+  } else {
+    // Moving across: follow the nearest car ahead in those lanes with a merge's headway. These
+    // cars (background ones too) are this logic's, not the crossing logic's: it would stop the
+    // ego half across for a car in the lane it moves into.
+    cars.insert(cars.end(), background.begin(), background.end());
+    for (const expert::LaneCar& car : background) state.cars.push_back(car.id);
+    const expert::LaneCar* front = nullptr;
+    for (const expert::LaneCar& car : cars) {
+      if (car.s > s_ego && (front == nullptr || car.s < front->s)) front = &car;
+    }
+    if (front != nullptr) {
+      const double gap = front->s - s_ego - (front->length + ego.length) / 2.0;
+      const double a = params_.max_acceleration;
+      const double wanted =
+          kMergeMinGap + speed * kMergeHeadway +
+          speed * (speed - front->speed) / (2.0 * std::sqrt(a * params_.comfortable_braking));
+      state.acceleration = std::clamp(
+          a - a * std::pow(std::max(wanted, 0.0) / std::max(gap, 0.1), 2), -kMaxBraking, a);
+    }
+  }
+  lane_change_observation_ = observation;
+  lane_change_observation_.dense_route = &state.planned;
+  return lane_change_observation_;
 }
 
 }  // namespace loopbench::agents

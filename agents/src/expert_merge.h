@@ -62,4 +62,82 @@ double SpanCurveSpeed(const DenseRoute& route, size_t from, double horizon = 30.
 MergeGap ChooseGap(const std::vector<FlowCar>& cars, const MergeSituation& situation,
                    std::optional<ActorId> keep = std::nullopt);
 
+/// A lane change the route makes: the dense route keeps the lane's heading while its points
+/// slant across, from index `start` (still in the old lane) to `end` (in the new one).
+struct RouteLaneChange {
+  size_t start{0};
+  size_t end{0};
+  double shift{0.0};  ///< m sideways, positive left.
+};
+
+/// The lane changes of `route` that move 2.5 m or more sideways outside junctions, in order;
+/// changes the same way less than 5 m apart are one (two lanes at once).
+std::vector<RouteLaneChange> FindLaneChanges(const DenseRoute& route);
+
+/// A vehicle near the lanes a lane change moves into, in a frame along the ego's old lane.
+struct LaneCar {
+  ActorId id;
+  double s{0.0};       ///< m along the old lane, of its centre.
+  double d{0.0};       ///< m to the left of the old lane's centre line.
+  double speed{0.0};   ///< m/s along the lane.
+  double length{4.5};  ///< m.
+  double width{1.9};   ///< m.
+  bool yields{false};  ///< It brakes for the ego (background traffic).
+};
+
+/// A lane change to be made from now on.
+struct LaneChangeManoeuvre {
+  double ego_s{0.0};       ///< m along the old lane, of the ego's centre.
+  double ego_d{0.0};       ///< m the ego is left of the old lane's centre line now.
+  double ego_speed{0.0};   ///< m/s.
+  double ego_length{4.9};  ///< m.
+  double ego_width{2.1};   ///< m.
+  double shift{0.0};       ///< m to the left the ego ends up (the new lane's centre).
+  double distance{20.0};   ///< m of road over which it moves across.
+  double done{0.0};        ///< m of `distance` already behind the ego (a change under way).
+  double top_speed{13.9};  ///< m/s the ego speeds up to if it is slower.
+};
+
+/// Whether the lane change keeps FrontMargin / RearMargin (a car that yields: 2 m behind) to
+/// every car in `cars` while its body overlaps theirs sideways, from now until 3 s after it is
+/// across (a smooth cubic sideways profile), the cars keeping their speed and lateral place, the
+/// ego its speed (or speeding up at
+/// 2 m/s^2 to `top_speed` when slower than 3 m/s).
+bool LaneChangeIsClear(const std::vector<LaneCar>& cars, const LaneChangeManoeuvre& manoeuvre);
+
+/// Where to line up beside the cars of the new lane while holding the old one: a gap between
+/// two of them (or behind or ahead of them all) with the margins and 2 m to spare.
+struct LaneSlot {
+  bool found{false};
+  double s{0.0};      ///< m along the old lane of the gap's middle, now.
+  double speed{0.0};  ///< m/s the gap moves at.
+  ActorId rear;       ///< The car behind the gap (null: ahead of all of them).
+};
+/// m the ego at `ego_s` m and `ego_speed` m/s would be behind the middle of `slot` once it has
+/// matched the slot's speed at 1.5 m/s^2 (negative: ahead of it).
+double SlotError(const LaneSlot& slot, double ego_s, double ego_speed);
+/// The gap with the smallest SlotError; the gap behind `keep` while it still fits and is not
+/// 10 m worse.
+LaneSlot ChooseLaneSlot(const std::vector<LaneCar>& cars, double ego_s, double ego_speed,
+                        double ego_length, std::optional<ActorId> keep = std::nullopt);
+
+/// What the expert keeps of the lane changes of its route from tick to tick.
+struct LaneChangeState {
+  const DenseRoute* route{nullptr};  ///< The route the changes were found on.
+  size_t route_size{0};
+  std::vector<RouteLaneChange> changes;
+  std::vector<double> arc;  ///< m of arc by route index.
+  size_t next{0};           ///< The change ahead (index into `changes`).
+  enum class Mode { kNone, kRoute, kHold, kPlanned };
+  Mode mode{Mode::kNone};
+  double plan_start{0.0};       ///< m of arc where the planned move across begins.
+  double plan_distance{0.0};    ///< m it takes.
+  double plan_from{0.0};        ///< m left of the old lane the ego was when it began.
+  size_t deadline{0};           ///< Route index by which the ego must be across.
+  double acceleration{1e9};     ///< m/s^2 bound the lane change puts on the ego this tick.
+  std::vector<ActorId> cars;    ///< Cars of the lanes moved into this tick.
+  std::optional<ActorId> slot;  ///< The car behind the gap lined up with (kHold).
+  DenseRoute planned;           ///< The route the expert drives while holding or moving across.
+};
+
 }  // namespace loopbench::agents::expert

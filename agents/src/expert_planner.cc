@@ -40,9 +40,12 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   merge_keep_speed_ = 0.0;
   merge_arc_ = 0.0;
   merge_followers_.clear();
+  lane_change_ = {};
 }
 
-VehicleControl ExpertPlanner::Step(const Observation& observation) {
+VehicleControl ExpertPlanner::Step(const Observation& route_observation) {
+  // A lane change the route makes may wait for a gap: the route driven (expert_merge.cc).
+  const Observation& observation = HoldLaneChange(route_observation);
   const DenseRoute& route = *observation.dense_route;
   const EgoState& ego = observation.ego;
   follower_.UpdateIndex(route, ego);

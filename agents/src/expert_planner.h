@@ -118,6 +118,12 @@ class ExpertPlanner final : public Planner {
   /// short headway while a flow car that does not brake for it follows close; 1e9 when there is
   /// no merge. Sets merge_joining_, merge_flow_, merge_active_ and merge_floor_.
   double MergeAcceleration(const Observation& observation, double desired_speed);
+  /// The merge's part of MergeAcceleration (the gap among cars joining the route).
+  double MergeGapAcceleration(const Observation& observation, double desired_speed);
+  /// Holds back a lane change the route makes until the lanes it moves into have a gap, lined
+  /// up with it at its speed, then moves across from where the ego is: the observation with
+  /// the route the expert drives this tick (the route itself, or lane_change_.planned).
+  const Observation& HoldLaneChange(const Observation& observation);
   /// Whether `id` joins the route ahead and the merge handles it (not the crossing logic).
   bool IsMergePartner(ActorId id) const;
   /// Whether `id` is one of the cars of an active merge (not the ordinary gap keeping).
@@ -149,6 +155,8 @@ class ExpertPlanner final : public Planner {
   double merge_arc_{0.0};                   ///< m of arc where the merge's first join is.
   std::optional<ActorId> merge_gap_front_;  ///< Front car of the gap chosen last tick.
   std::vector<ActorId> merge_followers_;    ///< Flow cars following close on the last tick.
+  expert::LaneChangeState lane_change_;     ///< Lane changes held for a gap (expert_merge.cc).
+  Observation lane_change_observation_;     ///< The observation with lane_change_.planned.
 };
 
 }  // namespace loopbench::agents

@@ -240,5 +240,154 @@ TEST(ExpertMerge, ChoosesTheGapBehindACarItCannotBeatToTheMergePoint) {
   EXPECT_EQ(expert::ChooseGap(cars, situation).front, ActorId{1});
 }
 
+// --- Lane changes the route makes (HoldLaneChange) ---------------------------------------------
+
+/// A straight road along +x; the route starts in the lane at y = 0 and moves `shift` m sideways
+/// (negative: right) over the metres [0, `over`], as Bench2Drive's routes slant across lanes
+/// with the lane's heading kept, then runs on to x = `length`.
+DenseRoute LaneChangeRoute(double shift, double over, double length, double limit = 25.0) {
+  DenseRoute route;
+  for (double x = 0.0; x <= length; x += 1.0) {
+    const double y = shift * std::clamp(x / over, 0.0, 1.0);
+    route.points.push_back({{{x, y}, 0.0}, RoadOption::kLaneFollow, false, limit});
+  }
+  return route;
+}
+
+struct LaneOutcome {
+  bool collided{false};
+  double end_x{0.0};  ///< m: where the ego's centre is at the end.
+  double end_y{0.0};
+};
+
+/// Runs the expert for `duration` s from (x0, 0) at `speed` m/s among `traffic`, the ego moved
+/// by a kinematic bicycle model on the steer and the same longitudinal model as RunMerge.
+LaneOutcome RunLaneChange(const DenseRoute& route, const Traffic& traffic, double x0, double speed,
+                          double duration) {
+  test_scene::ExpertScene scene;
+  scene.route = route;
+  Observation& observation = scene.observation;
+  ExpertPlanner expert;
+  expert.Reset(0);
+  Pose2 pose{{x0, 0.0}, 0.0};
+  double v = speed;
+  LaneOutcome outcome;
+  for (int tick = 0; tick * kDt < duration; ++tick) {
+    const double t = tick * kDt;
+    scene.actors = traffic(t);
+    for (const ActorView& car : scene.actors) {
+      if (Overlap(pose, observation.ego.length, observation.ego.width, car.pose, car.length,
+                  car.width)) {
+        outcome.collided = true;
+      }
+    }
+    observation.tick = tick;
+    observation.time = t;
+    observation.ego.pose = pose;
+    observation.ego.velocity = pose.Forward() * v;
+    const VehicleControl control = expert.Step(observation);
+    double a =
+        control.throttle * kTopAccel * std::max(0.2, 1.0 - v / 40.0) - control.brake * kFullBraking;
+    if (v > 0.0) a -= 0.15 + 0.0025 * v * v;
+    v = std::max(v + a * kDt, 0.0);
+    const double wheel = -control.steer * kMaxSteerAngle;  // CARLA's steer: positive right
+    pose.heading += v / kWheelbase * std::tan(wheel) * kDt;
+    pose.position = pose.position + pose.Forward() * (v * kDt);
+  }
+  outcome.end_x = pose.position.x;
+  outcome.end_y = pose.position.y;
+  return outcome;
+}
+
+/// A flow of scenario cars (they never yield) along y = `y` at `speed` m/s, `spacing` m apart.
+Traffic LaneFlow(double y, double speed, double spacing, double phase) {
+  return [=](double t) {
+    std::vector<ActorView> cars;
+    std::uint32_t id = 100;
+    for (double x = phase - 400.0; x < 600.0; x += spacing) {
+      const double at = x + speed * t;
+      if (at > -150.0 && at < 600.0) cars.push_back(Car(id, {at, y}, 0.0, speed));
+      ++id;
+    }
+    return cars;
+  };
+}
+
+TEST(ExpertLaneChange, FindsTheRoutesLaneChanges) {
+  const DenseRoute route = LaneChangeRoute(-7.5, 20.0, 200.0);
+  const std::vector<expert::RouteLaneChange> changes = expert::FindLaneChanges(route);
+  ASSERT_EQ(changes.size(), 1U);  // two lanes at once are one change
+  EXPECT_NEAR(changes[0].shift, -7.5, 0.1);
+  EXPECT_LE(changes[0].start, 1U);
+  EXPECT_GE(changes[0].end, 19U);
+  EXPECT_LE(changes[0].end, 21U);
+  // A gentle bend is no lane change.
+  EXPECT_TRUE(expert::FindLaneChanges(LaneChangeRoute(-1.0, 100.0, 200.0)).empty());
+}
+
+TEST(ExpertLaneChange, GapCheckSeesTheCarsBesideAndBehind) {
+  expert::LaneChangeManoeuvre m;
+  m.ego_s = 0.0;
+  m.ego_speed = 12.0;
+  m.shift = -3.5;
+  m.distance = 40.0;
+  m.top_speed = 12.0;
+  expert::LaneCar car;
+  car.id = ActorId{1};
+  car.d = -3.5;
+  car.speed = 12.0;
+  car.s = 30.0;  // well ahead at the same speed
+  EXPECT_TRUE(expert::LaneChangeIsClear({car}, m));
+  car.s = 2.0;  // beside the ego
+  EXPECT_FALSE(expert::LaneChangeIsClear({car}, m));
+  car.s = -25.0;  // behind, but 8 m/s faster: it closes in while the ego is across
+  car.speed = 20.0;
+  EXPECT_FALSE(expert::LaneChangeIsClear({car}, m));
+  car.yields = true;  // the same car braking for the ego still must not be cut off this close
+  car.s = -8.0;
+  EXPECT_FALSE(expert::LaneChangeIsClear({car}, m));
+}
+
+TEST(ExpertLaneChange, LinesUpWithTheGapItCanReach) {
+  // Flow cars at 15 m/s, centres 30 m apart; the ego slower, beside one of them.
+  std::vector<expert::LaneCar> cars;
+  for (int k = 0; k < 5; ++k) {
+    expert::LaneCar car;
+    car.id = ActorId{static_cast<std::uint32_t>(k + 1)};
+    car.s = 60.0 - 30.0 * k;
+    car.speed = 15.0;
+    cars.push_back(car);
+  }
+  const expert::LaneSlot slot = expert::ChooseLaneSlot(cars, 0.0, 9.0, 4.9);
+  ASSERT_TRUE(slot.found);
+  // Matching 15 m/s from 9 m/s at 1.5 m/s^2 the flow moves 12 m ahead of the ego: the gap whose
+  // middle is then nearest is the one behind the ego (middle at -15 m now).
+  EXPECT_NEAR(slot.s, -15.0, 1.0);
+  EXPECT_NEAR(slot.speed, 15.0, 1e-9);
+  EXPECT_LT(std::abs(expert::SlotError(slot, 0.0, 9.0)), 5.0);
+}
+
+// HighwayExit: the route crosses the flow's lane in its first 20 m; the ego starts standing
+// beside a flow at 13 m/s (cars 30 m apart, which never brake). It holds its lane, matches the
+// flow and moves across into a gap, without contact. (Before, it drove the route's slant at once
+// into the flow, or waited at the start for a hole it could not use from a standstill.)
+TEST(ExpertLaneChange, HoldsItsLaneThenMovesAcrossIntoAGap) {
+  const DenseRoute route = LaneChangeRoute(-3.5, 20.0, 600.0);
+  const LaneOutcome outcome = RunLaneChange(route, LaneFlow(-3.5, 13.0, 30.0, 7.0), 0.0, 0.0, 30.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_NEAR(outcome.end_y, -3.5, 0.5);  // across in the new lane
+  EXPECT_GT(outcome.end_x, 250.0);        // and on its way (no wait for good)
+}
+
+// With the new lane empty the route's own change is driven as it is.
+TEST(ExpertLaneChange, TakesTheRoutesChangeWhenTheLaneIsFree) {
+  const DenseRoute route = LaneChangeRoute(-3.5, 20.0, 200.0);
+  const LaneOutcome outcome = RunLaneChange(
+      route, [](double) { return std::vector<ActorView>{}; }, 0.0, 0.0, 10.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_NEAR(outcome.end_y, -3.5, 0.3);
+  EXPECT_GT(outcome.end_x, 60.0);
+}
+
 }  // namespace
 }  // namespace loopbench::agents
