@@ -272,14 +272,17 @@ Westbound (y = 30), three lanes, w0 (2800,30) -> w1 (0,30), no ramps.""", pedest
         t.node(n, x, y, node_type)
     main = dict(width=3.75, speed=33.33, priority=5)
     t.edge("h0", "h1", lanes=3, **main)
+    # The ramps' lanes run beside the carriageway into (out of) its fourth lane at y = -13.125
+    # (the shape is the lane's left edge): they used to end at y = -5.625 and so lay on main
+    # lanes 0 and 1 for their last 40 m, where the flows of the merging scenarios drove.
     t.edge("r0", "h1", lanes=1, width=3.75, speed=22.22, priority=1,
-           shape=[(300, -120), (450, -60), (560, -6), (600, -5.625)])
+           shape=[(300, -120), (450, -60), (530, -20.73), (560, -12.5), (600, -11.25)])
     t.edge("h1", "h2", lanes=4, **main)
     t.edge("h2", "h3", lanes=3, **main)
     t.edge("h3", "h4", lanes=4, **main)
     t.edge("h4", "h5", lanes=3, **main)
     t.edge("h4", "x0", lanes=1, width=3.75, speed=22.22, priority=1,
-           shape=[(1600, -5.625), (1640, -6), (1750, -60), (1900, -120)])
+           shape=[(1600, -11.25), (1640, -12.5), (1670, -20.73), (1750, -60), (1900, -120)])
     t.edge("h5", "h6", lanes=2, **main)
     t.edge("w0", "w1", lanes=3, **main)
     # Merge: the ramp feeds the new rightmost lane, the main lanes keep theirs.

@@ -230,6 +230,15 @@ TEST(BuiltInTowns, HighwayRampsAndLaneDropsOfTown07) {
   EXPECT_TRUE(Options(exit).count(kChangeLaneRight));
   // The westbound carriageway is one-way and separate.
   EXPECT_EQ(NearestLaneId(net, {1000.0, 31.875}), "w0_w1_2");
+  // The ramps run beside the carriageway into and out of its fourth lane (centre y = -13.125):
+  // near it their lanes never lie on main lanes 0 and 1, where the merging flows drive.
+  for (const char* ramp : {"r0_h1_0", "h4_x0_0"}) {
+    for (const Vec2& p : LaneNamed(net, ramp).shape) {
+      if (p.x > 450.0 && p.x < 1750.0) {
+        EXPECT_LT(p.y, -13.0) << ramp << " at x = " << p.x;
+      }
+    }
+  }
 }
 
 TEST(BuiltInTowns, BigSignalisedJunctionsOfTown08) {
