@@ -74,18 +74,28 @@ class OcclusionMap {
       for (std::size_t k = 0; k < 4; ++k) {
         const auto& a = o.corners[k];
         const auto& b = o.corners[(k + 1) % 4];
-        std::array<Clip, 4> q{Project(view, a[0], a[1], 0.0), Project(view, b[0], b[1], 0.0),
-                              Project(view, b[0], b[1], o.height),
-                              Project(view, a[0], a[1], o.height)};
-        bool in_front = true;
-        float far = 0.0f;
-        for (const Clip& c : q) {
-          in_front = in_front && c.w > kNearPlane;
-          far = std::max(far, static_cast<float>(c.w));
+        // The wall cut at the near plane (a wall beside the camera reaching behind it hides
+        // the most), then projected and fanned.
+        const std::array<Homogeneous, 4> wall{
+            ToClip(view, a[0], a[1], 0.0), ToClip(view, b[0], b[1], 0.0),
+            ToClip(view, b[0], b[1], o.height), ToClip(view, a[0], a[1], o.height)};
+        std::array<Clip, 8> q{};
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < 4; ++i) {
+          const Homogeneous& p = wall[i];
+          const Homogeneous& r = wall[(i + 1) % 4];
+          const bool p_in = p.w > kMinW, r_in = r.w > kMinW;
+          if (p_in) q[n++] = {p.x / p.w, p.y / p.w, p.w};
+          if (p_in != r_in) {
+            const double t = (kMinW - p.w) / (r.w - p.w);
+            const double x = p.x + t * (r.x - p.x), y = p.y + t * (r.y - p.y);
+            q[n++] = {x / kMinW, y / kMinW, kMinW};
+          }
         }
-        if (!in_front) continue;
-        Triangle(q[0], q[1], q[2], far);
-        Triangle(q[0], q[2], q[3], far);
+        if (n < 3) continue;
+        float far = 0.0f;
+        for (std::size_t i = 0; i < n; ++i) far = std::max(far, static_cast<float>(q[i].w));
+        for (std::size_t i = 1; i + 1 < n; ++i) Triangle(q[0], q[i], q[i + 1], far);
       }
     }
   }
@@ -125,6 +135,16 @@ class OcclusionMap {
   struct Clip {
     double x, y, w;  // normalised device x, y; w = depth along the camera axis (m)
   };
+  struct Homogeneous {
+    double x, y, w;  // clip coordinates (no z: depth is w)
+  };
+  // Walls are cut a little in front of the near plane, where their projection stays finite.
+  static constexpr double kMinW = 2.0 * kNearPlane;
+  static Homogeneous ToClip(const CameraView& view, double x, double y, double z) {
+    const Mat4& m = view.view_projection;
+    return {m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
+            m[12] * x + m[13] * y + m[14] * z + m[15]};
+  }
   static Clip Project(const CameraView& view, double x, double y, double z) {
     const Mat4& m = view.view_projection;
     const double cx = m[0] * x + m[1] * y + m[2] * z + m[3];
