@@ -3,10 +3,13 @@
 #include "scene_geometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "loopbench/common/random.h"
@@ -162,6 +165,86 @@ double SignedArea(const std::vector<Vec2>& polygon) {
   return 0.5 * area;
 }
 
+// An axis-aligned rectangle on the ground, metres.
+struct Rect {
+  double x0, y0, x1, y1;
+  /// For a piece clipped from a larger rectangle: which sides (-y, +x, +y, -x) are the
+  /// larger one's own.
+  std::array<bool, 4> own{true, true, true, true};
+};
+
+// Merges rectangles that share a whole edge (lanes side by side, segments end to end), so that
+// the ground cut under them has few edges.
+std::vector<Rect> MergeRects(std::vector<Rect> rects) {
+  constexpr double kSame = 1e-9;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const bool along_y : {true, false}) {
+      // Runs with the same extent across, touching along.
+      std::sort(rects.begin(), rects.end(), [&](const Rect& a, const Rect& b) {
+        const auto key = [&](const Rect& r) {
+          return along_y ? std::tie(r.x0, r.x1, r.y0) : std::tie(r.y0, r.y1, r.x0);
+        };
+        return key(a) < key(b);
+      });
+      std::vector<Rect> merged;
+      for (const Rect& r : rects) {
+        if (!merged.empty()) {
+          Rect& m = merged.back();
+          const bool same = along_y
+                                ? std::abs(m.x0 - r.x0) < kSame && std::abs(m.x1 - r.x1) < kSame
+                                : std::abs(m.y0 - r.y0) < kSame && std::abs(m.y1 - r.y1) < kSame;
+          const bool touching = along_y ? r.y0 <= m.y1 + kSame : r.x0 <= m.x1 + kSame;
+          if (same && touching) {
+            if (along_y) {
+              m.y1 = std::max(m.y1, r.y1);
+            } else {
+              m.x1 = std::max(m.x1, r.x1);
+            }
+            continue;
+          }
+        }
+        merged.push_back(r);
+      }
+      rects.swap(merged);
+    }
+  }
+  return rects;
+}
+
+// The largest rectangle centred on the box centre, scaled from the box, that lies inside the
+// convex polygon (within 1 %), or nothing.
+std::optional<Rect> InscribedRect(const std::vector<Vec2>& polygon) {
+  if (polygon.size() < 3) return std::nullopt;
+  Rect box{1e300, 1e300, -1e300, -1e300};
+  for (const Vec2 p : polygon) {
+    box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x),
+           std::max(box.y1, p.y)};
+  }
+  const double sign = SignedArea(polygon) >= 0.0 ? 1.0 : -1.0;
+  auto inside = [&](Vec2 q) {
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Vec2 a = polygon[i];
+      const Vec2 b = polygon[(i + 1) % polygon.size()];
+      if (sign * Cross(b - a, q - a) < 0.0) return false;
+    }
+    return true;
+  };
+  const Vec2 c{0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
+  const double hx = 0.5 * (box.x1 - box.x0), hy = 0.5 * (box.y1 - box.y0);
+  auto fits = [&](double k) {
+    return inside({c.x - k * hx, c.y - k * hy}) && inside({c.x + k * hx, c.y - k * hy}) &&
+           inside({c.x + k * hx, c.y + k * hy}) && inside({c.x - k * hx, c.y + k * hy});
+  };
+  if (!fits(0.0)) return std::nullopt;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  if (lo < 0.01) return std::nullopt;
+  return Rect{c.x - lo * hx, c.y - lo * hy, c.x + lo * hx, c.y + lo * hy};
+}
+
 // A rectangle on the ground, for building placement.
 struct Footprint {
   Pose2 pose;
@@ -233,6 +316,25 @@ class StaticBuilder {
  private:
   MeshBuilder& At(Layer layer) { return layers_[layer]; }
 
+  // The road surface's axis-aligned quads of a ribbon, as Ribbon builds them: the ground
+  // under them is cut out.
+  void CutUnder(const std::vector<Vec2>& line, double half) {
+    const std::vector<Vec2> normals = MitredNormals(line);
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      const Vec2 q[4] = {line[i - 1] - normals[i - 1] * half, line[i] - normals[i] * half,
+                         line[i] + normals[i] * half, line[i - 1] + normals[i - 1] * half};
+      Rect r{1e300, 1e300, -1e300, -1e300};
+      for (const Vec2 p : q)
+        r = {std::min(r.x0, p.x), std::min(r.y0, p.y), std::max(r.x1, p.x), std::max(r.y1, p.y)};
+      // Only a quad that is its own bounding box (each corner on one of the box's corners).
+      bool box = true;
+      for (const Vec2 p : q) {
+        box = box && (p.x == r.x0 || p.x == r.x1) && (p.y == r.y0 || p.y == r.y1);
+      }
+      if (box && r.x1 - r.x0 > 0.5 && r.y1 - r.y0 > 0.5) cuts_.push_back(r);
+    }
+  }
+
   void Roads() {
     for (const routes::Lane& lane : network_.lanes()) {
       if (lane.shape.size() < 2) continue;
@@ -242,9 +344,11 @@ class StaticBuilder {
       if (lane.type == routes::LaneType::kDriving) {
         mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
         mesh.Ribbon(line, half, -half, 0.0);
+        CutUnder(line, half);
       } else if (lane.crossing) {
         mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
         mesh.Ribbon(line, half, -half, 0.0);
+        CutUnder(line, half);
         // Zebra bars, 0.5 m wide with 0.5 m gaps across the road.
         MeshBuilder& paint = At(kMarkings);
         paint.SetMaterial(kWhitePaint, SemanticClass::kRoadLine);
@@ -256,6 +360,7 @@ class StaticBuilder {
                  lane.type == routes::LaneType::kShoulder) {
         mesh.SetMaterial(kOtherLaneAsphalt, SemanticClass::kRoad);
         mesh.Ribbon(line, half, -half, 0.0);
+        CutUnder(line, half);
       }
     }
   }
@@ -280,7 +385,10 @@ class StaticBuilder {
     mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
     for (auto& [junction, points] : corners) {
       const std::vector<Vec2> hull = ConvexHull(points);
-      if (hull.size() >= 3) mesh.Polygon(hull, -0.005);
+      if (hull.size() >= 3) {
+        mesh.Polygon(hull, -0.005);
+        if (const auto r = InscribedRect(hull)) cuts_.push_back(*r);
+      }
     }
   }
 
@@ -540,6 +648,13 @@ class StaticBuilder {
     }
   }
 
+  // The terrain, one quad per tile, except that no ground is drawn under the roads' own
+  // rectangles (a whole depth-rejected layer under much of each picture's lower half).
+  // Watertight: a tile with cut-outs is a grid whose lines are the cut-outs' edges in its
+  // whole tile column (x) and row (y), and a tile beside it fans over those same points on the
+  // shared edge, so that no vertex lies on another piece's edge; the cut-outs lie under road
+  // surface, and a wall (skirt) round each from the ground up to the road stops every ray that
+  // would pass under the road's edge into the hole.
   void Ground() {
     double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
     for (const routes::Lane& lane : network_.lanes()) {
@@ -553,15 +668,109 @@ class StaticBuilder {
     if (min_x > max_x) return;
     const double x0 = std::floor((min_x - kGroundMargin) / kTileSize) * kTileSize;
     const double y0 = std::floor((min_y - kGroundMargin) / kTileSize) * kTileSize;
+    const long columns = static_cast<long>(std::ceil((max_x + kGroundMargin - x0) / kTileSize));
+    const long rows = static_cast<long>(std::ceil((max_y + kGroundMargin - y0) / kTileSize));
+    const std::vector<Rect> cuts = MergeRects(cuts_);
+    // Per tile, the cut-outs clipped to it; per column and row, their edges inside it.
+    std::map<std::pair<long, long>, std::vector<Rect>> clipped;
+    std::map<long, std::vector<double>> xs, ys;
+    for (const Rect& r : cuts) {
+      const long i0 = std::max(0L, static_cast<long>(std::floor((r.x0 - x0) / kTileSize)));
+      const long i1 = std::min(columns - 1, static_cast<long>(std::floor((r.x1 - x0) / kTileSize)));
+      const long j0 = std::max(0L, static_cast<long>(std::floor((r.y0 - y0) / kTileSize)));
+      const long j1 = std::min(rows - 1, static_cast<long>(std::floor((r.y1 - y0) / kTileSize)));
+      for (long i = i0; i <= i1; ++i) {
+        for (long j = j0; j <= j1; ++j) {
+          const double tx0 = x0 + static_cast<double>(i) * kTileSize;
+          const double ty0 = y0 + static_cast<double>(j) * kTileSize;
+          Rect c{std::max(r.x0, tx0), std::max(r.y0, ty0), std::min(r.x1, tx0 + kTileSize),
+                 std::min(r.y1, ty0 + kTileSize)};
+          c.own = {c.y0 == r.y0, c.x1 == r.x1, c.y1 == r.y1, c.x0 == r.x0};
+          if (c.x1 - c.x0 < 1e-6 || c.y1 - c.y0 < 1e-6) continue;
+          clipped[{i, j}].push_back(c);
+          for (const double x : {c.x0, c.x1}) {
+            if (x > tx0 && x < tx0 + kTileSize) xs[i].push_back(x);
+          }
+          for (const double y : {c.y0, c.y1}) {
+            if (y > ty0 && y < ty0 + kTileSize) ys[j].push_back(y);
+          }
+        }
+      }
+    }
+    for (auto* lines : {&xs, &ys}) {
+      for (auto& [index, v] : *lines) {
+        std::sort(v.begin(), v.end());
+        v.erase(std::unique(v.begin(), v.end()), v.end());
+      }
+    }
+    auto cut = [&](long i, long j) { return clipped.count({i, j}) > 0; };
+    auto lines_of = [](const std::map<long, std::vector<double>>& m, long k) {
+      const auto it = m.find(k);
+      return it == m.end() ? std::vector<double>{} : it->second;
+    };
     MeshBuilder& mesh = At(kGround);
     mesh.SetMaterial(kGrass, SemanticClass::kTerrain);
-    for (double x = x0; x < max_x + kGroundMargin; x += kTileSize) {
-      for (double y = y0; y < max_y + kGroundMargin; y += kTileSize) {
-        mesh.Quad({x, y, kGroundZ}, {x + kTileSize, y, kGroundZ},
-                  {x + kTileSize, y + kTileSize, kGroundZ}, {x, y + kTileSize, kGroundZ});
-        ground_.Add(static_cast<float>(x), static_cast<float>(y), static_cast<float>(kGroundZ));
-        ground_.Add(static_cast<float>(x + kTileSize), static_cast<float>(y + kTileSize),
-                    static_cast<float>(kGroundZ));
+    for (long i = 0; i < columns; ++i) {
+      for (long j = 0; j < rows; ++j) {
+        const double tx0 = x0 + static_cast<double>(i) * kTileSize;
+        const double ty0 = y0 + static_cast<double>(j) * kTileSize;
+        const double tx1 = tx0 + kTileSize, ty1 = ty0 + kTileSize;
+        ground_.Add(static_cast<float>(tx0), static_cast<float>(ty0), static_cast<float>(kGroundZ));
+        ground_.Add(static_cast<float>(tx1), static_cast<float>(ty1), static_cast<float>(kGroundZ));
+        std::vector<double> gx = lines_of(xs, i), gy = lines_of(ys, j);
+        if (cut(i, j)) {
+          gx.insert(gx.begin(), tx0);
+          gx.push_back(tx1);
+          gy.insert(gy.begin(), ty0);
+          gy.push_back(ty1);
+          const std::vector<Rect>& holes = clipped[{i, j}];
+          for (std::size_t a = 0; a + 1 < gx.size(); ++a) {
+            for (std::size_t b = 0; b + 1 < gy.size(); ++b) {
+              const double cx = 0.5 * (gx[a] + gx[a + 1]), cy = 0.5 * (gy[b] + gy[b + 1]);
+              const bool hole = std::any_of(holes.begin(), holes.end(), [&](const Rect& h) {
+                return cx > h.x0 && cx < h.x1 && cy > h.y0 && cy < h.y1;
+              });
+              if (hole) continue;
+              mesh.Quad({gx[a], gy[b], kGroundZ}, {gx[a + 1], gy[b], kGroundZ},
+                        {gx[a + 1], gy[b + 1], kGroundZ}, {gx[a], gy[b + 1], kGroundZ});
+            }
+          }
+          // Skirts: each hole's walls face out of it, from the ground up to the road (not
+          // where it goes on into the next tile).
+          for (const Rect& h : holes) {
+            const Vec2 c[4] = {{h.x0, h.y0}, {h.x1, h.y0}, {h.x1, h.y1}, {h.x0, h.y1}};
+            const Vec2 n[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+            for (std::size_t k = 0; k < 4; ++k) {
+              if (h.own[k]) mesh.Wall(c[k], c[(k + 1) % 4], n[k], kGroundZ, -0.005);
+            }
+          }
+          continue;
+        }
+        // An uncut tile: one quad, or a fan through the grid points of its cut neighbours.
+        std::vector<Point3> rim;
+        auto edge = [&](Vec2 from, Vec2 to, bool split, const std::vector<double>& at, bool x) {
+          rim.push_back({from.x, from.y, kGroundZ});
+          if (!split) return;
+          std::vector<double> points = at;
+          if ((x ? to.x < from.x : to.y < from.y)) std::reverse(points.begin(), points.end());
+          for (const double v : points) {
+            rim.push_back(x ? Point3{v, from.y, kGroundZ} : Point3{from.x, v, kGroundZ});
+          }
+        };
+        const bool below = cut(i, j - 1), right = cut(i + 1, j), above = cut(i, j + 1),
+                   left = cut(i - 1, j);
+        edge({tx0, ty0}, {tx1, ty0}, below, gx, true);
+        edge({tx1, ty0}, {tx1, ty1}, right, gy, false);
+        edge({tx1, ty1}, {tx0, ty1}, above, gx, true);
+        edge({tx0, ty1}, {tx0, ty0}, left, gy, false);
+        if (rim.size() == 4) {
+          mesh.Quad(rim[0], rim[1], rim[2], rim[3]);
+          continue;
+        }
+        const Point3 centre{0.5 * (tx0 + tx1), 0.5 * (ty0 + ty1), kGroundZ};
+        for (std::size_t k = 0; k < rim.size(); ++k) {
+          mesh.Triangle(centre, rim[k], rim[(k + 1) % rim.size()]);
+        }
       }
     }
   }
@@ -669,6 +878,7 @@ class StaticBuilder {
   RandomStream random_;
   MeshBuilder layers_[kLayerCount];
   std::vector<Footprint> buildings_;
+  std::vector<Rect> cuts_;  ///< Road surface under which no ground is drawn.
   struct BuildingRanges {
     std::size_t first{0}, count{0}, small{0};        // of building_mesh_
     std::size_t windows_first{0}, windows_count{0};  // of window_mesh_
@@ -1074,26 +1284,27 @@ void MeshBuilder::LocalBox(const Pose2& frame, double cx, double cy, double leng
   Box({frame.ToWorld({cx, cy}), frame.heading}, length, width, z0, z1);
 }
 
+void MeshBuilder::Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1) {
+  const double n = Norm(normal);
+  const Point3 nn{normal.x / n, normal.y / n, 0.0};
+  const Point3 p[4] = {P(a, z0), P(b, z0), P(b, z1), P(a, z1)};
+  Emit(p[0], nn);
+  Emit(p[1], nn);
+  Emit(p[2], nn);
+  Emit(p[0], nn);
+  Emit(p[2], nn);
+  Emit(p[3], nn);
+}
+
 void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0, double z1) {
   const Vec2 f = pose.Forward() * (0.5 * length);
   const Vec2 l = pose.Left() * (0.5 * width);
   const Vec2 c = pose.position;
   const Vec2 fl = c + f + l, fr = c + f - l, bl = c - f + l, br = c - f - l;
-  auto wall = [this, z0, z1](Vec2 a, Vec2 b, Vec2 normal) {
-    const double n = Norm(normal);
-    const Point3 nn{normal.x / n, normal.y / n, 0.0};
-    const Point3 p[4] = {P(a, z0), P(b, z0), P(b, z1), P(a, z1)};
-    Emit(p[0], nn);
-    Emit(p[1], nn);
-    Emit(p[2], nn);
-    Emit(p[0], nn);
-    Emit(p[2], nn);
-    Emit(p[3], nn);
-  };
-  wall(fr, fl, f);
-  wall(bl, br, -f);
-  wall(fl, bl, l);
-  wall(br, fr, -l);
+  Wall(fr, fl, f, z0, z1);
+  Wall(bl, br, -f, z0, z1);
+  Wall(fl, bl, l, z0, z1);
+  Wall(br, fr, -l, z0, z1);
   const Point3 up{0.0, 0.0, 1.0};
   const Point3 top[4] = {P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)};
   Emit(top[0], up);
@@ -1164,6 +1375,15 @@ void OrientTriangles(std::vector<Vertex>& vertices, std::size_t first, std::size
 StaticScene BuildStaticScene(const routes::RoadNetwork& network, std::uint64_t seed) {
   StaticScene scene = StaticBuilder(network, seed).Build();
   OrientTriangles(scene.vertices, 0, scene.vertices.size());
+  // The skirts round the ground's cut-outs (the only upright terrain) face out for culling,
+  // but are lit as the ground they stand in for, which a ray under a road's edge used to hit.
+  for (Vertex& v : scene.vertices) {
+    if (v.semantic == static_cast<std::uint8_t>(SemanticClass::kTerrain) && v.nz == 0.0f) {
+      v.nx = 0.0f;
+      v.ny = 0.0f;
+      v.nz = 1.0f;
+    }
+  }
   return scene;
 }
 

@@ -70,6 +70,8 @@ class MeshBuilder {
   void Quad(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
   /// An oriented box on `pose` (footprint centre, heading), from z0 to z1, no bottom face.
   void Box(const Pose2& pose, double length, double width, double z0, double z1);
+  /// A vertical wall from a to b, z0 to z1, facing `normal` (horizontal).
+  void Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1);
   /// A box given in `frame`'s local coordinates (x forward, y left) centred at (cx, cy).
   void LocalBox(const Pose2& frame, double cx, double cy, double length, double width, double z0,
                 double z1);
