@@ -107,6 +107,10 @@ class SimWorld : public ScenarioWorld {
         world_.FreezeEntries(centre, 2 * kJunctionRadius, true);
         frozen_entries_.push_back(centre);
       }
+      // extend_road_exit: the road cars ahead keep that much further away (sim's BA model).
+      if (number("extend_road_exit", 0.0) > 0.0) {
+        world_.ExtendRoadExit(number("extend_road_exit", 0.0));
+      }
     } else if (name == "switch_route_sources") {
       world_.SetBackgroundSpawning(hook.words.contains("enabled") &&
                                    hook.words.at("enabled") == "true");
@@ -119,6 +123,7 @@ class SimWorld : public ScenarioWorld {
       if (hook.points.contains("point")) world_.ClearBackground(hook.points.at("point"), 20.0);
     } else if (name == "reset") {
       world_.SetBackgroundMaxSpeed(0.0);
+      world_.ExtendRoadExit(0.0);
       world_.StopVehicles(true, false);
       world_.StopVehicles(false, false);
       world_.SetBackgroundSpawning(true);
@@ -129,7 +134,7 @@ class SimWorld : public ScenarioWorld {
       frozen_entries_.clear();
       Reopen();
     }
-    // change_road_behavior, extend_road_exit: nothing in sim yet.
+    // change_road_behavior: nothing in sim yet.
   }
 
  private:

@@ -16,7 +16,9 @@ points:
   sink: {at: [$end_actor_flow_x, $end_actor_flow_y]}
 behaviour:
   parallel:
-    - background: {handle_junction: {clear_ego_entry: true, remove_entries: true, remove_exits: true}}
+    # extend_road_exit: (junction -> sink) + 20 m, catalogue F3 (the ramp joins at x = 600, the
+    # sink is 40 m on).
+    - background: {handle_junction: {clear_ego_entry: true, remove_entries: true, remove_exits: true, extend_road_exit: 60}}
     - actor_flow: {source: source, sink: sink, speed: $flow_speed, gap: [$source_dist_interval_min, $source_dist_interval_max], prefill: true}
 end: {ego_near: {point: sink, distance: 2}}
 timeout: 240

@@ -236,8 +236,8 @@ void SumoTraffic::StepDensity() {
 
 void SumoTraffic::DensityRemovals() {
   const Density& d = density_;
-  const double r_min = kRadiusMinBase + kRadiusPerSpeed * d.ego_speed;
-  const double r_max = kRadiusMaxBase + kRadiusPerSpeed * d.ego_speed;
+  const double r_min = kRadiusMinBase + kRadiusPerSpeed * d.ego_speed + exit_space_;
+  const double r_max = kRadiusMaxBase + kRadiusPerSpeed * d.ego_speed + exit_space_;
   const Vec2 ego = ego_.pose.position;
   const Vec2 forward = ego_.pose.Forward();
   std::vector<ActorId> doomed;
@@ -256,7 +256,7 @@ void SumoTraffic::DensityRemovals() {
     switch (driven.role) {
       case Role::kRoad: {
         const double ds = driven.s - d.ego_s;
-        if (ds < -(r_max + kBehindSlack)) {
+        if (ds < -(r_max - exit_space_ + kBehindSlack)) {  // extend_road_exit is for those ahead
           doomed.push_back(id);
         } else if (ds > 0.0) {
           ahead[driven.lane_index].emplace_back(ds, id);
@@ -410,7 +410,7 @@ ActorId SumoTraffic::SpawnDensityCar(const std::string& edge, int lane_index, do
 void SumoTraffic::DensityRoad() {
   Density& d = density_;
   if (!spawning_ || !d.ego_on_chain || d.ego_edge.empty()) return;
-  const double r_max = kRadiusMaxBase + kRadiusPerSpeed * d.ego_speed;
+  const double r_max = kRadiusMaxBase + kRadiusPerSpeed * d.ego_speed + exit_space_;
   const auto ego_index = d.chain_index.find(d.ego_edge);
   if (ego_index == d.chain_index.end()) return;
   const int lanes = libsumo::Edge::getLaneNumber(d.ego_edge);
@@ -612,8 +612,8 @@ double SumoTraffic::EgoTargetSpeed() {
 
 void SumoTraffic::DensitySpeeds() {
   const Density& d = density_;
-  const double r_min = kRadiusMinBase + kRadiusPerSpeed * d.ego_speed;
-  const double r_max = kRadiusMaxBase + kRadiusPerSpeed * d.ego_speed;
+  const double r_min = kRadiusMinBase + kRadiusPerSpeed * d.ego_speed + exit_space_;
+  const double r_max = kRadiusMaxBase + kRadiusPerSpeed * d.ego_speed + exit_space_;
   const double target = EgoTargetSpeed();
   for (auto& [id, driven] : driven_) {
     if (driven.role == Role::kRandom || !driven.seen || held_.count(id) != 0) continue;

@@ -78,6 +78,8 @@ class SumoTraffic {
   /// Density mode: no ego-lane car is (re)spawned nearer than `space` m ahead of the ego's
   /// front bumper as it stands now (LeaveSpaceInFront).
   void LeaveSpaceAhead(double space);
+  /// Density mode: the road cars ahead of the ego keep `space` m further away (extend_road_exit).
+  void ExtendRoadExit(double space) { exit_space_ = std::max(space, 0.0); }
   /// Density mode: no car is spawned within `radius` m of `centre` (clear_junction); with
   /// `entries_only`, only the junction-entry sources there stop (stop_entries) until undone.
   void BlockSpawns(Vec2 centre, double radius, bool entries_only, bool blocked);
@@ -227,6 +229,7 @@ class SumoTraffic {
 
   bool density_on_{false};
   bool opposite_on_{true};
+  double exit_space_{0.0};  // m added to r_min and r_max for the road cars ahead
   Density density_;
   std::int64_t step_count_{0};
   int pedestrian_target_{0};

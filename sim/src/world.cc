@@ -390,6 +390,8 @@ std::vector<std::string> World::SignalIds() const { return impl_->traffic.Signal
 
 void World::SetBackgroundMaxSpeed(double speed) { impl_->traffic.SetMaxSpeed(speed); }
 
+void World::ExtendRoadExit(double space) { impl_->traffic.ExtendRoadExit(space); }
+
 void World::LeaveSpaceInFront(double space) {
   const EgoState& e = impl_->ego_model.state();
   std::vector<ActorId> doomed;

@@ -139,6 +139,28 @@ TEST(BackgroundTest, DensityHooksLeaveSpaceAndCloseALane) {
   EXPECT_EQ(CountRoadCars(world, &farthest)[1].ahead, 2);
 }
 
+TEST(BackgroundTest, ExtendRoadExitKeepsTheCarsAheadThatMuchFurther) {
+  // The ego stands: without the hook its road cars ahead wait between r_min = 30 m and
+  // r_max = 45 m; with extend_road_exit 80 m they drive on to between 110 and 125 m.
+  constexpr double kSpace = 80.0;
+  World world(DensityOnStraightRoad(60.0));
+  world.ExtendRoadExit(kSpace);
+  const double ego_x = world.ego().pose.position.x;
+  int ahead = 0;
+  for (int tick = 0; tick < 600; ++tick) world.Step(VehicleControl{.brake = 1.0});
+  for (const ActorView& actor : world.actors()) {
+    if (!actor.background || actor.kind != ActorKind::kVehicle || actor.pose.position.y > 0.0) {
+      continue;
+    }
+    const double dx = actor.pose.position.x - ego_x;
+    if (dx <= 0.0) continue;
+    ++ahead;
+    EXPECT_GT(dx, 30.0 + kSpace - 15.0) << "car " << actor.id.value << " ahead";
+    EXPECT_LT(dx, RadiusMax(0.0) + kSpace + 25.0) << "car " << actor.id.value << " ahead";
+  }
+  EXPECT_GE(ahead, 2);
+}
+
 TEST(BackgroundTest, JunctionEntrySourcesStartWhenTheEgoNearsAJunction) {
   WorldParams params;
   params.net_file = kNetDir + "/junction.net.xml";

@@ -129,6 +129,9 @@ class World {
   /// LeaveSpaceInFront: removes background vehicles ahead of the ego in its lane closer than
   /// `space` m (bumper to bumper).
   void LeaveSpaceInFront(double space);
+  /// HandleJunctionScenario's extend_road_exit: the background road cars ahead of the ego keep
+  /// `space` m further away (added to BackgroundActivity's r_min and r_max) until set back to 0.
+  void ExtendRoadExit(double space);
   /// StopFrontVehicles / StartFrontVehicles (front = true) and the Back variants: holds the
   /// background vehicles ahead of (behind) the ego on its road, within 100 m, at speed 0.
   void StopVehicles(bool front, bool stop);
