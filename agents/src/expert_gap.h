@@ -27,7 +27,17 @@ struct GapState {
   /// The ego is moving inside a path that an actor reaches soon: out of it at full pace,
   /// above the speed it would otherwise want.
   bool clearing{false};
+  /// m/s^2 the accepted gap is driven at: the drive-off whose timing leaves the most room
+  /// before and after the actors it passes between.
+  double acceleration{kGoAcceleration};
+  double margin{1e9};  ///< s: the time margin the accepted gap was taken with.
+  /// m/s the ego keeps at least once in a flow it joined, whose cars do not brake for it.
+  double keep_speed{0.0};
 };
+
+/// m/s^2 of the drive-offs the gap acceptance weighs, briskest first: a gap in a stream can
+/// open too late for a brisk start and too early for a gentle one.
+inline constexpr double kGoAccelerations[] = {3.0, 2.5, 2.0};
 
 /// One predicted moment where an actor's footprint covers the ego's path.
 /// `low` and `high` are the route arcs (m) of the first and last place where the ego, its
@@ -54,16 +64,18 @@ struct GoProfile {
   }
 };
 
-/// The ego's drive-off from arc `s_ego` m at `speed` m/s over `duration` s, its speed capped
-/// by `cap(s)` (m/s at route arc s): the speed the planner will want there.
+/// The ego's drive-off from arc `s_ego` m at `speed` m/s over `duration` s at `acceleration`
+/// m/s^2, its speed capped by `cap(s)` (m/s at route arc s): the speed the planner will want
+/// there.
 template <typename Cap>
-GoProfile DriveOff(double s_ego, double speed, double duration, const Cap& cap) {
+GoProfile DriveOff(double s_ego, double speed, double duration, const Cap& cap,
+                   double acceleration = kGoPlanAcceleration) {
   GoProfile profile;
   double s = s_ego;
   double v = std::max(speed, 0.0);
   for (double t = 0.0; t <= duration + 1e-9; t += kGoProfileStep) {
     profile.arc.push_back(s);
-    const double v_next = std::min(v + kGoPlanAcceleration * kGoProfileStep, cap(s));
+    const double v_next = std::min(v + acceleration * kGoProfileStep, cap(s));
     s += 0.5 * (v + v_next) * kGoProfileStep;
     v = v_next;
   }
@@ -81,6 +93,35 @@ inline double FirstConflict(const std::vector<PathOccupancy>& occupancies, const
     if (rear <= o.high && front >= o.low) return o.time;
   }
   return -1.0;
+}
+
+/// The smallest time (s) between an occupancy and the ego's centre being within its arcs,
+/// driving off as `go` says: FirstConflict finds a conflict exactly when this is below its
+/// margin. 0 when the ego would be there at the same time; 1e9 when there is no occupancy.
+inline double TimeClearance(const std::vector<PathOccupancy>& occupancies, const GoProfile& go) {
+  double clearance = 1e9;
+  const auto time_at = [&go](double arc) {  // s when the centre first reaches `arc`
+    for (size_t i = 0; i < go.arc.size(); ++i) {
+      if (go.arc[i] < arc) continue;
+      if (i == 0) return 0.0;
+      const double span = go.arc[i] - go.arc[i - 1];
+      const double k = span > 1e-9 ? (arc - go.arc[i - 1]) / span : 1.0;
+      return (static_cast<double>(i - 1) + k) * kGoProfileStep;
+    }
+    return 1e9;
+  };
+  for (const PathOccupancy& o : occupancies) {
+    const double enter = time_at(o.low);
+    const double leave = time_at(o.high);
+    if (o.time < enter) {
+      clearance = std::min(clearance, enter - o.time);
+    } else if (o.time > leave) {
+      clearance = std::min(clearance, o.time - leave);
+    } else {
+      return 0.0;
+    }
+  }
+  return clearance;
 }
 
 /// A rectangle: centre, unit heading, half length (along the heading) and half width (m).

@@ -3,6 +3,8 @@
 // The expert's giving way: stop signs, and actors whose predicted path crosses the ego's
 // (crossing and oncoming traffic at junctions, flows merged into, red-light runners).
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <numbers>
 
@@ -22,9 +24,10 @@ constexpr double kYieldBraking = 6.0;        // m/s^2: harder than this, the ego
 constexpr double kLateralMargin = 0.3;       // m kept all round a predicted footprint
 constexpr double kStopBeforeConflict = 1.0;  // m between the ego's bumper and the conflict
 constexpr double kHysteresis = 0.2;          // s less margin once the ego has gone
-constexpr double kPatience = 10.0;           // s standing before gaps are taken tighter
-constexpr double kMarginDecay = 0.05;        // s of margin dropped per s waited beyond that
+constexpr double kPatience = 5.0;            // s standing before gaps are taken tighter
+constexpr double kMarginDecay = 0.1;         // s of margin dropped per s waited beyond that
 constexpr double kMinMargin = 0.3;           // s: the tightest gap margin ever accepted
+constexpr double kMinCommittedMargin = 0.2;  // s: the tightest kept once gone
 constexpr double kOcclusionRange = 40.0;     // m ahead where occluders and junctions count
 constexpr double kLargeLength = 5.0;         // m: vehicles this long block the view
 constexpr double kOcclusionBraking = 3.5;    // m/s^2 the speed cap plans to stop with
@@ -32,6 +35,10 @@ constexpr double kCreepSpeed = 3.0;          // m/s: the cap never goes below th
 constexpr double kOffLane = 1.5;             // m from the route lane: the ego is pulling out
 constexpr double kMergeLookBehind = 40.0;    // m behind the ego where closing cars count
 constexpr double kMergeTime = 4.0;           // s a closing car must be away to pull out before it
+constexpr double kRunUp = 9.0;               // m back from a fast stream's path to wait
+constexpr double kRunUpSpeed = 5.0;          // m/s: a stream this fast is waited for with a run-up
+constexpr double kGoUncertainty = 0.5;       // m/s^2 less than commanded a drive-off may give
+constexpr double kAmpleClearance = 0.2;      // s over the margin: a drive-off leaving this is taken
 constexpr double kCommitRange = 15.0;        // m ahead where a crossing makes the ego commit
 constexpr double kSpeedWindow = 30.0;        // m ahead whose curves and limits cap the speed (Step)
 constexpr double kChord = 6.0;               // m of route the curvature is measured over
@@ -145,6 +152,7 @@ void ExpertPlanner::UpdateTracks(const Observation& observation) {
 
 ExpertPlanner::Leader ExpertPlanner::StopSignLeader(const Observation& observation) {
   Leader leader;
+  pending_stop_arc_ = 1e18;
   if (observation.stop_signs == nullptr || observation.stop_signs->empty()) return leader;
   const auto& points = observation.dense_route->points;
   const EgoState& ego = observation.ego;
@@ -181,6 +189,7 @@ ExpertPlanner::Leader ExpertPlanner::StopSignLeader(const Observation& observati
     }
     // IDM stands min_gap behind its leader: put the virtual one that far past the stop point.
     // Once at the stop point, stand (rather than creep the last half metre).
+    pending_stop_arc_ = std::min(pending_stop_arc_, arc_[best]);
     const double gap = to_stop < 1.5 ? 0.5 * params_.min_gap : to_stop - 0.5 + params_.min_gap;
     if (gap < leader.gap) leader = {gap, 0.0};
   }
@@ -205,10 +214,18 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   // Held up long at the same place: accept tighter (still collision-free) gaps, as a driver
   // who would otherwise never get through does.
   const double waited = standing_since_ >= 0.0 ? observation.time - standing_since_ : 0.0;
+  static const bool old_margin = std::getenv("LB_OLD_MARGIN") != nullptr;
+  const double patience = old_margin ? 10.0 : kPatience;
+  const double decay = old_margin ? 0.05 : kMarginDecay;
   double margin = std::max(
-      kMinMargin, params_.conflict_margin - std::max(waited - kPatience, 0.0) * kMarginDecay);
-  // Once gone, only a clearly worse conflict stops the ego (no go-stop-go flicker).
-  if (gap_.committed) margin = std::max(kMinMargin, margin - kHysteresis);
+      kMinMargin, params_.conflict_margin - std::max(waited - patience, 0.0) * decay);
+  const bool was_committed = gap_.committed;
+  // Once gone, only a clearly worse conflict than the gap it took stops the ego (no
+  // go-stop-go flicker), though moving resets its patience.
+  if (gap_.committed) {
+    margin = old_margin ? std::max(kMinMargin, margin - kHysteresis)
+                        : std::max(kMinCommittedMargin, std::min(margin, gap_.margin) - kHysteresis);
+  }
   const size_t first = IndexAt(arc_, s_ego - 1.0);
   const size_t behind = IndexAt(arc_, s_ego - 30.0);
   const size_t end = IndexAt(arc_, s_ego + params_.conflict_lookahead) + 1;
@@ -250,7 +267,18 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   const int steps = static_cast<int>(std::ceil(params_.conflict_horizon / kPredictionStep));
   bool any_crossing = false;  // some actor's path meets the ego's ahead
   double zone_end = s_ego;    // m of arc where the last such meeting place ends
-  std::vector<expert::PathOccupancy> occupancies;
+  // A moving actor whose predicted footprint covers the ego's path ahead.
+  struct Crossing {
+    std::vector<expert::PathOccupancy> occupancies;
+    double s_min{1e18};   // m of arc: the first place where the ego would overlap it
+    double s_max{-1e18};  // m of arc: the last such place
+    double speed{0.0};    // m/s
+    bool oncoming{false};
+    bool joins{false};  // its path joins the route going the ego's way
+    bool stream{false};  // a fast scenario car (a flow's): waited for with a run-up
+    ActorId id;
+  };
+  std::vector<Crossing> crossings;
 
   for (const ActorView& actor : *observation.actors) {
     if (actor.kind == ActorKind::kStatic) continue;
@@ -295,9 +323,15 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     double turned = 0.0;
     // Coarse reach for a quick rejection before the exact box test.
     const double reach = (actor.length + actor.width + ego.length + ego.width) / 2.0 + 1.0;
-    occupancies.clear();
-    double s_min = 1e18;
-    double s_max = -1e18;
+    Crossing crossing;
+    crossing.id = actor.id;
+    crossing.stream = !actor.background && actor.kind == ActorKind::kVehicle &&
+                      actor.subtype != ActorSubtype::kBicycle && track.speed >= kRunUpSpeed;
+    crossing.oncoming = oncoming;
+    crossing.speed = track.speed;
+    auto& occupancies = crossing.occupancies;
+    double& s_min = crossing.s_min;
+    double& s_max = crossing.s_max;
     for (int k = 0; k <= steps; ++k) {
       const double t = k * kPredictionStep;
       if (k > 0) {
@@ -347,37 +381,60 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
       any_crossing = true;
       zone_end = std::max(zone_end, s_max);
     }
-    // A path that joins the route going its way (a flow the ego turns into): past the join the
-    // ego keeps ahead of it at its speed, above the limit if need be (expert_merge.cc's follower
-    // keeping does so), rather than be caught up at the route's speed: else no gap in a flow
-    // faster than the limit is ever taken.
-    const bool joins =
+    crossing.joins =
         !oncoming && s_max - s_min > kJoinLength &&
         std::abs(WrapAngle(heading - points[IndexAt(arc_, s_max)].pose.heading)) < kSameWay;
-    double t_conflict = 0.0;
-    if (joins && track.speed > route_cap(s_min) + 0.5) {
-      const double keep = track.speed + 0.5;
-      // Driven at the brisk rate a taken gap is driven at (Step), not the cautious plan's.
-      expert::GoProfile keep_up;
-      double s_go = s_ego;
-      double v_go = speed;
-      for (double t = 0.0; t <= params_.conflict_horizon + 2.0 + 1e-9;
-           t += expert::kGoProfileStep) {
-        keep_up.arc.push_back(s_go);
-        const double cap = std::min(route_cap(s_go), other_cap);
-        const double v_cap =
-            std::max(s_go < s_min ? cap : std::max(cap, std::min(keep, curve_cap(s_go))), 1.0);
-        const double v_next =
-            std::min(v_go + expert::kGoAcceleration * expert::kGoProfileStep, v_cap);
-        s_go += 0.5 * (v_go + v_next) * expert::kGoProfileStep;
-        v_go = v_next;
-      }
-      t_conflict = expert::FirstConflict(occupancies, keep_up, margin);
-    } else {
-      t_conflict = expert::FirstConflict(occupancies, go, margin);
+    crossings.push_back(std::move(crossing));
+  }
+
+  // A path that joins the route going its way (a flow the ego turns into): past the join the
+  // ego keeps ahead of it at its speed, above the limit if need be (expert_merge.cc's follower
+  // keeping does so), rather than be caught up at the route's speed: else no gap in a flow
+  // faster than the limit is ever taken.
+  double keep = 0.0;     // m/s
+  double s_join = 1e18;  // m of arc
+  for (const Crossing& c : crossings) {
+    if (c.joins && c.speed > route_cap(c.s_min) + 0.5) {
+      keep = std::max(keep, c.speed + 0.5);
+      s_join = std::min(s_join, c.s_min);
     }
-    if (t_conflict < 0.0) continue;        // driving off now clears it with the margin
-    const double d_front = s_min - s_ego;  // m the ego can go before it touches the actor's path
+  }
+  const auto go_cap = [&](double s) {
+    const double cap = std::min(route_cap(s), other_cap);
+    return std::max(s < s_join ? cap : std::max(cap, std::min(keep, curve_cap(s))), 1.0);
+  };
+  // Weigh drive-offs from brisk to gentle: the briskest that leaves ample room, else the one
+  // that leaves the most. Each is also planned a little slower than commanded (the throttle
+  // fades with speed): the ego's real course lies between, and both must clear.
+  const double duration = params_.conflict_horizon + 2.0;
+  double best_clearance = -1.0;
+  double best_acceleration = expert::kGoAcceleration;
+  static const bool no_family = std::getenv("LB_NO_FAMILY") != nullptr;
+  for (const double a : expert::kGoAccelerations) {
+    if (no_family && a != expert::kGoAcceleration) continue;
+    const expert::GoProfile fast = expert::DriveOff(s_ego, speed, duration, go_cap, a);
+    const expert::GoProfile slow =
+        expert::DriveOff(s_ego, speed, duration, go_cap, a - kGoUncertainty);
+    double clearance = 1e9;
+    for (const Crossing& c : crossings) {
+      clearance = std::min({clearance, expert::TimeClearance(c.occupancies, fast),
+                            expert::TimeClearance(c.occupancies, slow)});
+    }
+    if (clearance > best_clearance + 1e-6) {
+      best_clearance = clearance;
+      best_acceleration = a;
+    }
+    if (clearance >= margin + kAmpleClearance) break;
+  }
+  const expert::GoProfile best =
+      expert::DriveOff(s_ego, speed, duration, go_cap, best_acceleration - kGoUncertainty);
+
+  for (const Crossing& c : crossings) {
+    if (best_clearance >= margin) break;  // driving off now clears every actor with the margin
+    const auto& occupancies = c.occupancies;
+    const double t_conflict = expert::FirstConflict(occupancies, best, margin);
+    if (t_conflict < 0.0) continue;           // this one is cleared
+    const double d_front = c.s_min - s_ego;  // m the ego can go before it touches the path
     if (d_front <= 0.0) {
       // Part of the ego is in this actor's path already. Standing, it holds unless the
       // actor would reach it there before (or without) it driving off into the actor.
@@ -388,31 +445,65 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
           break;
         }
       }
-      if (!oncoming && speed < 0.5 && t_conflict < kHoldHorizon &&
+      if (!c.oncoming && speed < 0.5 && t_conflict < kHoldHorizon &&
           (t_spot < 0.0 || t_spot > t_conflict)) {
         leader = {0.0, 0.0};
       }
       if (speed >= 0.5 && t_conflict < kHoldHorizon) gap_.clearing = true;
       continue;
     }
-    const double room = d_front - kStopBeforeConflict;
+    // A fast stream is waited for back from its path: driving off from there, the ego meets
+    // the path at speed and crosses it in a gap a standing start would not fit. Already
+    // closer, it stops where it comfortably can (standing, where it stands).
+    // The run-up never keeps the ego short of a stop sign it has still to stop at, which it
+    // would then stop at again after driving off.
+    static const bool no_runup = std::getenv("LB_NO_RUNUP") != nullptr;
+    double run_up = c.stream && !no_runup ? kRunUp : kStopBeforeConflict;
+    if (pending_stop_arc_ < c.s_min) {
+      run_up = std::clamp(c.s_min - pending_stop_arc_, kStopBeforeConflict, run_up);
+    }
+    // Nor does it stand in another actor's path (a near lane crossed before a far one).
+    for (const Crossing& other : crossings) {
+      const double wait = c.s_min - run_up;
+      if (&other != &c && wait > other.s_min - kStopBeforeConflict && wait < other.s_max) {
+        run_up = std::max(c.s_min - other.s_min + kStopBeforeConflict, kStopBeforeConflict);
+      }
+    }
+    const double room =
+        std::max(d_front - run_up, std::min(speed * speed / (2.0 * params_.comfortable_braking),
+                                            d_front - kStopBeforeConflict));
     const double stopping = speed * speed / (2.0 * kYieldBraking);
-    const bool ego_first = go.At(occupancies.front().time) > s_min;
+    const bool ego_first = go.At(occupancies.front().time) > c.s_min;
     if (d_front < stopping && (gap_.committed || ego_first)) {
       continue;  // too late to stop before it: go on through rather than stop in its path
     }
     const double gap = std::max(room, 0.0) + params_.min_gap;
     if (gap < leader.gap) leader = {gap, 0.0};
   }
+  if (std::getenv("LB_DEBUG") != nullptr && !crossings.empty()) {
+    std::fprintf(stderr, "t=%.1f s=%.1f v=%.2f n=%zu best=%.2f a=%.1f margin=%.2f lead=%.1f",
+                 observation.time, s_ego, speed, crossings.size(), best_clearance,
+                 best_acceleration, margin, leader.gap);
+    for (const Crossing& c : crossings) {
+      std::fprintf(stderr, " [d=%.1f..%.1f v=%.1f j=%d o=%d]", c.s_min - s_ego, c.s_max - s_ego,
+                   c.speed, c.joins, c.oncoming);
+      if (std::getenv("LB_DEBUG_OCC") != nullptr && observation.time > 24.9 && observation.time < 25.2) {
+        for (const auto& o : c.occupancies) std::fprintf(stderr, "\n   t=%.1f %.1f..%.1f", o.time, o.low - s_ego, o.high - s_ego);
+      }
+    }
+    std::fprintf(stderr, "\n");
+  }
   if (leader.gap < 1e8) {
     gap_ = {};
-  } else if (gap_.clearing) {
+  } else if (gap_.clearing || any_crossing) {
+    // The gap is taken: drive off as weighed until the ego is clear of the paths it crosses.
     gap_.committed = true;
     gap_.until_arc = std::max(gap_.until_arc, zone_end);
-  } else if (any_crossing) {
-    // The gap is taken: drive off briskly until the ego is clear of the paths it crosses.
-    gap_.committed = true;
-    gap_.until_arc = std::max(gap_.until_arc, zone_end);
+    gap_.acceleration = gap_.clearing ? expert::kGoAcceleration : best_acceleration;
+    if (!was_committed) gap_.margin = margin;
+    gap_.keep_speed = std::max(gap_.keep_speed, keep);
+    gap_partners_.clear();
+    for (const Crossing& c : crossings) gap_partners_.push_back(c.id);
   }
   return leader;
 }

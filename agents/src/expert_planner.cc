@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 #include "expert_geometry.h"
@@ -11,6 +13,10 @@
 namespace loopbench::agents {
 
 using expert::IndexAt;
+
+namespace {
+constexpr double kMovingPartner = 0.5;  // m/s: slower gap partners are taken as standing
+}  // namespace
 
 void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   follower_ = RouteFollower{};
@@ -27,6 +33,7 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   emergency_ = ActorId{};
   standing_since_ = -1.0;
   gap_ = {};
+  gap_partners_.clear();
   merge_joining_.clear();
   merge_flow_.clear();
   merge_active_ = false;
@@ -100,13 +107,22 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
     conflict = ConflictLeader(observation, desired_speed);
     nearer(conflict);
   }
-  // Keeping ahead of a merging car that will not brake for the ego outranks the curve speed.
+  // Keeping ahead of a merging car that will not brake for the ego outranks the curve speed
+  // (and an occlusion's caution), as does keeping ahead of the cars of a flow joined at a
+  // junction (expert_junction.cc).
+  if (gap_.committed) desired_speed = std::max(desired_speed, gap_.keep_speed);
   double acceleration = IdmAcceleration(speed, std::max(desired_speed, merge_keep_speed_), leader);
-  // A gap taken across or into other traffic is driven through briskly (expert_junction.cc).
-  // Not when something ahead (a leader, a red light) already holds the ego back.
-  if (gap_.committed && acceleration > 0.0 && speed < desired_speed - 0.5 &&
-      acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1) {
-    acceleration = std::max(acceleration, expert::kGoAcceleration);
+  // A gap taken across or into other traffic is driven through at the pace its timing was
+  // weighed for (expert_junction.cc). Not when something ahead (a leader, a red light) already
+  // holds the ego back.
+  // A car ahead that pulls away (the front of a gap in a flow merged into) does not either:
+  // IDM's headway to it is no reason to be caught by the car behind the gap.
+  static const bool no_pull = std::getenv("LB_NO_PULL") != nullptr;
+  const bool pulling_away = !no_pull && leader.gap < 1e8 && leader.gap > 0.5 && leader.speed > speed + 1.0;
+  if (gap_.committed && speed < desired_speed - 0.5 &&
+      (pulling_away || (acceleration > 0.0 &&
+                        acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1))) {
+    acceleration = gap_.acceleration;
   }
   // A pass around obstacles through a gap in the traffic of the lane it uses is driven briskly,
   // as its gap check (BypassIsClear) counts on; not when something ahead holds the ego back.
@@ -125,6 +141,21 @@ VehicleControl ExpertPlanner::Step(const Observation& observation) {
   // Speeding up to keep ahead of a flow car never overrides giving way to a crossing one.
   if (acceleration > -1.0 && conflict.gap > 1e8) {
     acceleration = std::max(acceleration, merge_floor_);
+  }
+  if (std::getenv("LB_DEBUG_ACT") != nullptr && observation.actors != nullptr) {
+    for (const ActorView& a : *observation.actors) {
+      if (Distance(a.pose.position, ego.pose.position) > 25.0) continue;
+      std::fprintf(stderr, "  actor t=%.2f id=%s bg=%d kind=%d at %.1f,%.1f v=%.1f,%.1f ego %.1f,%.1f\n",
+                   observation.time, std::to_string(a.id.value).c_str(), a.background, static_cast<int>(a.kind),
+                   a.pose.position.x, a.pose.position.y, a.velocity.x, a.velocity.y,
+                   ego.pose.position.x, ego.pose.position.y);
+    }
+  }
+  if (std::getenv("LB_DEBUG") != nullptr) {
+    const Leader plain = FindLeader(observation);
+    std::fprintf(stderr, "  step t=%.2f v=%.2f acc=%.2f find=%.1f/%.1f merge=%.2f floor=%.2f conflict=%.1f committed=%d ga=%.1f desired=%.1f\n",
+                 observation.time, speed, acceleration, plain.gap, plain.speed, merge_acceleration,
+                 merge_floor_, conflict.gap, gap_.committed, gap_.acceleration, desired_speed);
   }
   VehicleControl control = AccelerationToControl(acceleration, speed);
   // Hold still firmly once stopped behind something, instead of creeping.
@@ -156,12 +187,22 @@ ExpertPlanner::Leader ExpertPlanner::FindLeader(const Observation& observation) 
       // be ahead): a follower, or a car passing beside.
       if (ego.pose.ToLocal(actor.pose.position).x < 0.0) continue;
       const Vec2 predicted = actor.pose.position + actor.velocity * params_.prediction_time;
+      // Vehicles and cyclists on the move; walkers stay leaders.
+      const bool committed_partner =
+          gap_.committed && actor.kind == ActorKind::kVehicle &&
+          Norm(actor.velocity) > kMovingPartner &&
+          std::find(gap_partners_.begin(), gap_partners_.end(), actor.id) != gap_partners_.end();
       const double reach = params_.corridor_half_width + actor.width / 2.0;
       double arc = 0.0;
       for (size_t i = start; i < points.size() && arc < params_.horizon; ++i) {
         if (i > start) arc += Distance(points[i - 1].pose.position, points[i].pose.position);
         const Vec2 p = bypass_.Shifted(route, i);
         if (Distance(actor.pose.position, p) < reach || Distance(predicted, p) < reach) {
+          // A car of a gap the ego has taken that still crosses the route, rather than drives
+          // along it, is the gap acceptance's business (expert_junction.cc), not a leader.
+          const double crossing_angle = std::abs(
+              WrapAngle(std::atan2(actor.velocity.y, actor.velocity.x) - points[i].pose.heading));
+          if (committed_partner && crossing_angle > 0.5) break;
           // Behind the ego's front bumper is not ahead (a car beside or behind us).
           if (arc + ego_offset <= ego_half_length * 0.5) break;
           consider(arc, actor.length / 2.0, Dot(actor.velocity, points[i].pose.Forward()));
