@@ -3,8 +3,6 @@
 // The expert's giving way: stop signs, and actors whose predicted path crosses the ego's
 // (crossing and oncoming traffic at junctions, flows merged into, red-light runners).
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <numbers>
 
@@ -214,17 +212,13 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   // Held up long at the same place: accept tighter (still collision-free) gaps, as a driver
   // who would otherwise never get through does.
   const double waited = standing_since_ >= 0.0 ? observation.time - standing_since_ : 0.0;
-  static const bool old_margin = std::getenv("LB_OLD_MARGIN") != nullptr;
-  const double patience = old_margin ? 10.0 : kPatience;
-  const double decay = old_margin ? 0.05 : kMarginDecay;
   double margin = std::max(
-      kMinMargin, params_.conflict_margin - std::max(waited - patience, 0.0) * decay);
+      kMinMargin, params_.conflict_margin - std::max(waited - kPatience, 0.0) * kMarginDecay);
   const bool was_committed = gap_.committed;
   // Once gone, only a clearly worse conflict than the gap it took stops the ego (no
   // go-stop-go flicker), though moving resets its patience.
   if (gap_.committed) {
-    margin = old_margin ? std::max(kMinMargin, margin - kHysteresis)
-                        : std::max(kMinCommittedMargin, std::min(margin, gap_.margin) - kHysteresis);
+    margin = std::max(kMinCommittedMargin, std::min(margin, gap_.margin) - kHysteresis);
   }
   const size_t first = IndexAt(arc_, s_ego - 1.0);
   const size_t behind = IndexAt(arc_, s_ego - 30.0);
@@ -274,7 +268,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     double s_max{-1e18};  // m of arc: the last such place
     double speed{0.0};    // m/s
     bool oncoming{false};
-    bool joins{false};  // its path joins the route going the ego's way
+    bool joins{false};   // its path joins the route going the ego's way
     bool stream{false};  // a fast scenario car (a flow's): waited for with a run-up
     ActorId id;
   };
@@ -409,9 +403,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   const double duration = params_.conflict_horizon + 2.0;
   double best_clearance = -1.0;
   double best_acceleration = expert::kGoAcceleration;
-  static const bool no_family = std::getenv("LB_NO_FAMILY") != nullptr;
   for (const double a : expert::kGoAccelerations) {
-    if (no_family && a != expert::kGoAcceleration) continue;
     const expert::GoProfile fast = expert::DriveOff(s_ego, speed, duration, go_cap, a);
     const expert::GoProfile slow =
         expert::DriveOff(s_ego, speed, duration, go_cap, a - kGoUncertainty);
@@ -433,7 +425,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     if (best_clearance >= margin) break;  // driving off now clears every actor with the margin
     const auto& occupancies = c.occupancies;
     const double t_conflict = expert::FirstConflict(occupancies, best, margin);
-    if (t_conflict < 0.0) continue;           // this one is cleared
+    if (t_conflict < 0.0) continue;          // this one is cleared
     const double d_front = c.s_min - s_ego;  // m the ego can go before it touches the path
     if (d_front <= 0.0) {
       // Part of the ego is in this actor's path already. Standing, it holds unless the
@@ -457,8 +449,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     // closer, it stops where it comfortably can (standing, where it stands).
     // The run-up never keeps the ego short of a stop sign it has still to stop at, which it
     // would then stop at again after driving off.
-    static const bool no_runup = std::getenv("LB_NO_RUNUP") != nullptr;
-    double run_up = c.stream && !no_runup ? kRunUp : kStopBeforeConflict;
+    double run_up = c.stream ? kRunUp : kStopBeforeConflict;
     if (pending_stop_arc_ < c.s_min) {
       run_up = std::clamp(c.s_min - pending_stop_arc_, kStopBeforeConflict, run_up);
     }
@@ -479,19 +470,6 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     }
     const double gap = std::max(room, 0.0) + params_.min_gap;
     if (gap < leader.gap) leader = {gap, 0.0};
-  }
-  if (std::getenv("LB_DEBUG") != nullptr && !crossings.empty()) {
-    std::fprintf(stderr, "t=%.1f s=%.1f v=%.2f n=%zu best=%.2f a=%.1f margin=%.2f lead=%.1f",
-                 observation.time, s_ego, speed, crossings.size(), best_clearance,
-                 best_acceleration, margin, leader.gap);
-    for (const Crossing& c : crossings) {
-      std::fprintf(stderr, " [d=%.1f..%.1f v=%.1f j=%d o=%d]", c.s_min - s_ego, c.s_max - s_ego,
-                   c.speed, c.joins, c.oncoming);
-      if (std::getenv("LB_DEBUG_OCC") != nullptr && observation.time > 24.9 && observation.time < 25.2) {
-        for (const auto& o : c.occupancies) std::fprintf(stderr, "\n   t=%.1f %.1f..%.1f", o.time, o.low - s_ego, o.high - s_ego);
-      }
-    }
-    std::fprintf(stderr, "\n");
   }
   if (leader.gap < 1e8) {
     gap_ = {};

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include "expert_geometry.h"
@@ -122,8 +120,7 @@ VehicleControl ExpertPlanner::Step(const Observation& route_observation) {
   // holds the ego back.
   // A car ahead that pulls away (the front of a gap in a flow merged into) does not either:
   // IDM's headway to it is no reason to be caught by the car behind the gap.
-  static const bool no_pull = std::getenv("LB_NO_PULL") != nullptr;
-  const bool pulling_away = !no_pull && leader.gap < 1e8 && leader.gap > 0.5 && leader.speed > speed + 1.0;
+  const bool pulling_away = leader.gap < 1e8 && leader.gap > 0.5 && leader.speed > speed + 1.0;
   if (gap_.committed && speed < desired_speed - 0.5 &&
       (pulling_away || (acceleration > 0.0 &&
                         acceleration >= IdmAcceleration(speed, desired_speed, Leader{}) - 0.1))) {
@@ -146,21 +143,6 @@ VehicleControl ExpertPlanner::Step(const Observation& route_observation) {
   // Speeding up to keep ahead of a flow car never overrides giving way to a crossing one.
   if (acceleration > -1.0 && conflict.gap > 1e8) {
     acceleration = std::max(acceleration, merge_floor_);
-  }
-  if (std::getenv("LB_DEBUG_ACT") != nullptr && observation.actors != nullptr) {
-    for (const ActorView& a : *observation.actors) {
-      if (Distance(a.pose.position, ego.pose.position) > 25.0) continue;
-      std::fprintf(stderr, "  actor t=%.2f id=%s bg=%d kind=%d at %.1f,%.1f v=%.1f,%.1f ego %.1f,%.1f\n",
-                   observation.time, std::to_string(a.id.value).c_str(), a.background, static_cast<int>(a.kind),
-                   a.pose.position.x, a.pose.position.y, a.velocity.x, a.velocity.y,
-                   ego.pose.position.x, ego.pose.position.y);
-    }
-  }
-  if (std::getenv("LB_DEBUG") != nullptr) {
-    const Leader plain = FindLeader(observation);
-    std::fprintf(stderr, "  step t=%.2f v=%.2f acc=%.2f find=%.1f/%.1f merge=%.2f floor=%.2f conflict=%.1f committed=%d ga=%.1f desired=%.1f\n",
-                 observation.time, speed, acceleration, plain.gap, plain.speed, merge_acceleration,
-                 merge_floor_, conflict.gap, gap_.committed, gap_.acceleration, desired_speed);
   }
   VehicleControl control = AccelerationToControl(acceleration, speed);
   // Hold still firmly once stopped behind something, instead of creeping.

@@ -145,12 +145,12 @@ class ExpertPlanner final : public Planner {
   double emergency_wait_speed_{1e9};     ///< m/s cap to fall behind a car in the lane moved to.
   std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.
   std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
-  double pending_stop_arc_{1e18};  ///< m of arc where the ego must next stand for a stop sign.
-  double standing_since_{-1.0};          ///< s since the ego stands still; < 0 when moving.
-  expert::GapState gap_;                 ///< Gap acceptance (expert_junction.cc).
-  std::vector<ActorId> gap_partners_;    ///< Actors whose paths the taken gap passes between.
-  std::vector<ActorId> merge_joining_;   ///< Vehicles joining the route ahead (expert_merge.cc).
-  std::vector<ActorId> merge_flow_;      ///< All cars of the active merge, front first.
+  double pending_stop_arc_{1e18};       ///< m of arc where the ego must next stand for a stop sign.
+  double standing_since_{-1.0};         ///< s since the ego stands still; < 0 when moving.
+  expert::GapState gap_;                ///< Gap acceptance (expert_junction.cc).
+  std::vector<ActorId> gap_partners_;   ///< Actors whose paths the taken gap passes between.
+  std::vector<ActorId> merge_joining_;  ///< Vehicles joining the route ahead (expert_merge.cc).
+  std::vector<ActorId> merge_flow_;     ///< All cars of the active merge, front first.
   bool merge_active_{false};
   double merge_floor_{-1e9};                ///< m/s^2 the ego keeps at least while merging ahead.
   double merge_keep_speed_{0.0};            ///< m/s to keep ahead of a car that will not brake.

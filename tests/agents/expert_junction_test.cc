@@ -28,17 +28,20 @@ constexpr double kFullBraking = 8.0;  // m/s^2 at full brake
 
 struct Outcome {
   bool collided{false};
-  double crossed_at{-1.0};  ///< s when the ego's rear left the flow lane; < 0: never.
-  double max_front{0.0};    ///< m: the furthest x the ego's front bumper reached.
+  double crossed_at{-1.0};       ///< s when the ego's rear left the flow lane; < 0: never.
+  double max_front{0.0};         ///< m: the furthest x the ego's front bumper reached.
+  std::vector<double> stood_at;  ///< m: x of the ego's centre at each tick it stood still.
 };
 
 /// Runs the expert for `duration` s against a flow going +y along x = kFlowX at `flow_speed`
 /// m/s, the cars' centres `spacing` m apart, the first `first_ahead` s from the ego's path;
 /// the ego starts at x = `ego_start` m at `ego_speed` m/s.
 Outcome RunCrossing(double flow_speed, double spacing, double first_ahead, double duration,
-                    double ego_start = kEgoStart, double ego_speed = 0.0) {
+                    double ego_start = kEgoStart, double ego_speed = 0.0,
+                    const std::vector<StopSign>* stop_signs = nullptr) {
   test_scene::ExpertScene scene;
   scene.route = test_scene::StraightRoute(200);
+  scene.observation.stop_signs = stop_signs;
   std::vector<ActorView>& actors = scene.actors;
   Observation& observation = scene.observation;
 
@@ -80,6 +83,7 @@ Outcome RunCrossing(double flow_speed, double spacing, double first_ahead, doubl
     ego_v = std::max(ego_v + a * kDt, 0.0);
     ego_x += ego_v * kDt;
     outcome.max_front = std::max(outcome.max_front, ego_x + ego_half_length);
+    if (ego_v < 0.05) outcome.stood_at.push_back(ego_x);
     if (outcome.crossed_at < 0.0 && ego_x - ego_half_length > kFlowX + kCarWidth / 2.0) {
       outcome.crossed_at = t;
     }
@@ -96,14 +100,43 @@ TEST(ExpertJunction, CrossesAFlowThroughASufficientGapWithoutTouchingACar) {
   EXPECT_LT(outcome.crossed_at, 20.0);
 }
 
-// Cars 2.4 s apart at 10 m/s: about 1.7 s free between two cars, less than the ego needs to
-// get its whole length across from a standstill. It must wait at the edge of the lane.
-TEST(ExpertJunction, WaitsAtTheEdgeWhenEveryGapIsTooShort) {
-  const Outcome outcome = RunCrossing(10.0, 24.0, 2.0, 40.0);
+// Cars 1.8 s apart at 10 m/s: about 1.1 s free where the ego crosses, less than it needs to
+// get its whole length across even at speed. It must wait short of the lane, near it.
+TEST(ExpertJunction, WaitsShortOfTheLaneWhenEveryGapIsTooShort) {
+  const Outcome outcome = RunCrossing(10.0, 18.0, 2.0, 40.0);
   EXPECT_FALSE(outcome.collided);
   EXPECT_LT(outcome.crossed_at, 0.0);
   EXPECT_LT(outcome.max_front, kFlowX - kCarWidth / 2.0) << "entered the flow lane";
-  EXPECT_GT(outcome.max_front, kFlowX - kCarWidth / 2.0 - 6.0) << "did not move up to the lane";
+  EXPECT_GT(outcome.max_front, kFlowX - kCarWidth / 2.0 - 12.0) << "did not move up to the lane";
+}
+
+// Cars 3 s apart at 10 m/s leave about 2.3 s between one's tail and the next one's nose where
+// the ego crosses: too little to get its length across from a standstill at the lane's edge
+// with margins, enough from a run-up. The ego waits back from the lane for the stream, drives
+// off in time and is across at speed without touching a car.
+TEST(ExpertJunction, CrossesATightStreamFromARunUp) {
+  const Outcome outcome = RunCrossing(10.0, 30.0, 2.0, 40.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_GE(outcome.crossed_at, 0.0) << "never got across; front reached x = " << outcome.max_front;
+  for (const double x : outcome.stood_at) {
+    EXPECT_LT(x + 2.45, kFlowX - kCarWidth / 2.0 - 5.0) << "waited at the edge";
+  }
+}
+
+// The same stream just past a stop sign: the ego stands at the sign (not further back for its
+// run-up, from where it would have to stop at the sign once more), then crosses from there.
+TEST(ExpertJunction, WaitsForAStreamAtTheStopSignItMustStopAt) {
+  const double stop_x = kFlowX - 7.0;  // where the ego's centre stands for the sign
+  const std::vector<StopSign> signs{{"j/lane", {stop_x, 0.0}, {1.5, 1.75}}};
+  const Outcome outcome = RunCrossing(10.0, 30.0, 2.0, 40.0, kEgoStart, 0.0, &signs);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_GE(outcome.crossed_at, 0.0) << "never got across; front reached x = " << outcome.max_front;
+  ASSERT_FALSE(outcome.stood_at.empty());
+  for (const double x : outcome.stood_at) {
+    if (x > kEgoStart + 0.5) {
+      EXPECT_NEAR(x, stop_x, 3.0) << "stood away from the sign";
+    }
+  }
 }
 
 // Driving up at speed with the cars timed so that it would meet one: it slows or stops
@@ -112,6 +145,21 @@ TEST(ExpertJunction, DoesNotDriveIntoAFlowCarWhenArrivingAtSpeed) {
   // At 10 m/s from x = 0 the ego would be at the flow lane in about 4 s, as the first car.
   const Outcome outcome = RunCrossing(10.0, 24.0, 4.0, 20.0, 0.0, 10.0);
   EXPECT_FALSE(outcome.collided);
+}
+
+// The drive-offs are weighed by how much time they leave around each actor: exactly the
+// margin below which the acceptance sees a conflict.
+TEST(ExpertGap, TimeClearanceIsTheMarginAtWhichAConflictAppears) {
+  expert::GoProfile cruise;  // 5 m/s from arc 0 for 8 s
+  for (int i = 0; i <= 80; ++i) cruise.arc.push_back(0.5 * i);
+  // The ego's centre is over arcs 9..11 from 1.8 s to 2.2 s; the actor covers them at 3 s.
+  const std::vector<expert::PathOccupancy> later{{3.0, 9.0, 11.0}};
+  EXPECT_NEAR(expert::TimeClearance(later, cruise), 0.8, 1e-6);
+  EXPECT_LT(expert::FirstConflict(later, cruise, 0.7), 0.0);
+  EXPECT_NEAR(expert::FirstConflict(later, cruise, 0.9), 3.0, 1e-9);
+  const std::vector<expert::PathOccupancy> meeting{{2.0, 9.0, 11.0}};
+  EXPECT_EQ(expert::TimeClearance(meeting, cruise), 0.0);
+  EXPECT_EQ(expert::TimeClearance({}, cruise), 1e9);
 }
 
 }  // namespace
