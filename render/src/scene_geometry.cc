@@ -22,6 +22,7 @@ constexpr double kTileSize = 20.0;       // m, the static scene's culling unit.
 constexpr double kMaxSegment = 16.0;     // m, long edges are split (culling, per-vertex fog).
 constexpr double kGroundMargin = 250.0;  // m of terrain around the network.
 constexpr double kGroundZ = -0.10;       // m, below the road so far depth cannot fight.
+constexpr double kCutMargin = 0.25;      // m, ground kept under a road's edge.
 constexpr double kMarkingZ = 0.03;       // m above the road.
 constexpr double kKerbHeight = 0.15;     // m.
 constexpr double kLineWidth = 0.15;      // m, painted lines.
@@ -168,13 +169,14 @@ double SignedArea(const std::vector<Vec2>& polygon) {
 // An axis-aligned rectangle on the ground, metres.
 struct Rect {
   double x0, y0, x1, y1;
+  double z{0.0};  ///< Of the road surface over it.
   /// For a piece clipped from a larger rectangle: which sides (-y, +x, +y, -x) are the
   /// larger one's own.
   std::array<bool, 4> own{true, true, true, true};
 };
 
-// Merges rectangles that share a whole edge (lanes side by side, segments end to end), so that
-// the ground cut under them has few edges.
+// Merges rectangles at the same height that share a whole edge (lanes side by side, segments
+// end to end), so that the ground cut under them has few edges.
 std::vector<Rect> MergeRects(std::vector<Rect> rects) {
   constexpr double kSame = 1e-9;
   for (int pass = 0; pass < 2; ++pass) {
@@ -182,7 +184,7 @@ std::vector<Rect> MergeRects(std::vector<Rect> rects) {
       // Runs with the same extent across, touching along.
       std::sort(rects.begin(), rects.end(), [&](const Rect& a, const Rect& b) {
         const auto key = [&](const Rect& r) {
-          return along_y ? std::tie(r.x0, r.x1, r.y0) : std::tie(r.y0, r.y1, r.x0);
+          return along_y ? std::tie(r.z, r.x0, r.x1, r.y0) : std::tie(r.z, r.y0, r.y1, r.x0);
         };
         return key(a) < key(b);
       });
@@ -190,9 +192,10 @@ std::vector<Rect> MergeRects(std::vector<Rect> rects) {
       for (const Rect& r : rects) {
         if (!merged.empty()) {
           Rect& m = merged.back();
-          const bool same = along_y
-                                ? std::abs(m.x0 - r.x0) < kSame && std::abs(m.x1 - r.x1) < kSame
-                                : std::abs(m.y0 - r.y0) < kSame && std::abs(m.y1 - r.y1) < kSame;
+          const bool same =
+              m.z == r.z &&
+              (along_y ? std::abs(m.x0 - r.x0) < kSame && std::abs(m.x1 - r.x1) < kSame
+                       : std::abs(m.y0 - r.y0) < kSame && std::abs(m.y1 - r.y1) < kSame);
           const bool touching = along_y ? r.y0 <= m.y1 + kSame : r.x0 <= m.x1 + kSame;
           if (same && touching) {
             if (along_y) {
@@ -387,7 +390,10 @@ class StaticBuilder {
       const std::vector<Vec2> hull = ConvexHull(points);
       if (hull.size() >= 3) {
         mesh.Polygon(hull, -0.005);
-        if (const auto r = InscribedRect(hull)) cuts_.push_back(*r);
+        if (auto r = InscribedRect(hull)) {
+          r->z = -0.005;
+          cuts_.push_back(*r);
+        }
       }
     }
   }
@@ -670,7 +676,13 @@ class StaticBuilder {
     const double y0 = std::floor((min_y - kGroundMargin) / kTileSize) * kTileSize;
     const long columns = static_cast<long>(std::ceil((max_x + kGroundMargin - x0) / kTileSize));
     const long rows = static_cast<long>(std::ceil((max_y + kGroundMargin - y0) / kTileSize));
-    const std::vector<Rect> cuts = MergeRects(cuts_);
+    // Each cut-out kCutMargin inside the road's edge, so that its skirt, up to the road
+    // surface, meets that surface inside it rather than along its edge.
+    std::vector<Rect> cuts;
+    for (Rect r : MergeRects(cuts_)) {
+      r = {r.x0 + kCutMargin, r.y0 + kCutMargin, r.x1 - kCutMargin, r.y1 - kCutMargin, r.z};
+      if (r.x1 - r.x0 > 0.5 && r.y1 - r.y0 > 0.5) cuts.push_back(r);
+    }
     // Per tile, the cut-outs clipped to it; per column and row, their edges inside it.
     std::map<std::pair<long, long>, std::vector<Rect>> clipped;
     std::map<long, std::vector<double>> xs, ys;
@@ -685,6 +697,7 @@ class StaticBuilder {
           const double ty0 = y0 + static_cast<double>(j) * kTileSize;
           Rect c{std::max(r.x0, tx0), std::max(r.y0, ty0), std::min(r.x1, tx0 + kTileSize),
                  std::min(r.y1, ty0 + kTileSize)};
+          c.z = r.z;
           c.own = {c.y0 == r.y0, c.x1 == r.x1, c.y1 == r.y1, c.x0 == r.x0};
           if (c.x1 - c.x0 < 1e-6 || c.y1 - c.y0 < 1e-6) continue;
           clipped[{i, j}].push_back(c);
@@ -741,7 +754,7 @@ class StaticBuilder {
             const Vec2 c[4] = {{h.x0, h.y0}, {h.x1, h.y0}, {h.x1, h.y1}, {h.x0, h.y1}};
             const Vec2 n[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
             for (std::size_t k = 0; k < 4; ++k) {
-              if (h.own[k]) mesh.Wall(c[k], c[(k + 1) % 4], n[k], kGroundZ, -0.005);
+              if (h.own[k]) mesh.Wall(c[k], c[(k + 1) % 4], n[k], kGroundZ, h.z);
             }
           }
           continue;

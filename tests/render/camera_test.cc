@@ -476,6 +476,40 @@ TEST(Camera, NothingOfAnEarlierFrameShowsThrough) {
   }
 }
 
+// No ground is drawn under the roads, yet nothing below the horizon shows the sky: no crack
+// between the ground's pieces, and no ray passing under a road's edge into the cut-out (those
+// rays graze the ground far off, so the cameras are full size). Egos on and beside the roads,
+// looking along, across and obliquely over road edges and kerbs.
+TEST(Camera, NoSkyShowsThroughTheGroundBelowTheHorizon) {
+  std::vector<CameraSpec> rig = Bench2DriveCameraRig();
+  for (CameraSpec& camera : rig) camera.semantic = true;
+  const Pose2 poses[] = {{{205.25, 100.0}, kHalfPi},
+                         {{203.5, 150.0}, kHalfPi + 0.4},
+                         {{200.0, 200.0}, 0.8},
+                         {{160.0, 205.25}, 0.1},
+                         {{207.0, 120.0}, -kHalfPi + 0.25},
+                         {{194.75, 230.0}, -kHalfPi - 0.6}};
+  std::vector<CameraImage> images;
+  for (const Pose2& pose : poses) {
+    SceneSnapshot snapshot;
+    snapshot.ego.pose = pose;
+    Renderer().Render(snapshot, rig, images);
+    for (const CameraImage& image : images) {
+      // Level cameras: the horizon is the principal point's row; 8 rows below it the ground
+      // is at most 230 m away (the terrain reaches 250 m past the roads, the view 400 m).
+      const int first_row = static_cast<int>(image.intrinsics[5]) + 8;
+      int sky = 0;
+      for (int row = first_row; row < image.height; ++row) {
+        for (int column = 0; column < image.width; ++column) {
+          sky += image.semantic[Index(image, column, row)] ==
+                 static_cast<std::uint8_t>(SemanticClass::kSky);
+        }
+      }
+      EXPECT_EQ(sky, 0) << image.id << " at (" << pose.position.x << ", " << pose.position.y << ")";
+    }
+  }
+}
+
 // The one-layer bound of the benchmarks draws every pixel exactly once, in the quad's colour.
 TEST(Camera, FlatLayerCoversEveryPixelOnce) {
   std::vector<CameraImage> images;
