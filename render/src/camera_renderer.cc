@@ -464,6 +464,7 @@ struct CameraRenderer::Impl {
     DrawRanges(view, dynamic.objects, options.max_view_distance, hidden);
     glBindVertexArray(static_buffer.vao);
     DrawRanges(view, scene.detail_tiles, options.detail_distance, hidden);
+    DrawRanges(view, scene.tile_objects, options.max_view_distance, hidden);
     DrawRanges(view, scene.buildings, options.max_view_distance, hidden);
     DrawRanges(view, scene.tiles, options.max_view_distance, hidden);
     if (lights) {

@@ -846,7 +846,7 @@ class StaticBuilder {
             }
           }
         }
-        if (tile.count > 0) scene.tiles.push_back(tile);
+        if (tile.count > 0) (objects ? scene.tile_objects : scene.tiles).push_back(tile);
       }
       first = end;
     }

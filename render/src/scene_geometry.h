@@ -127,6 +127,8 @@ struct StaticScene {
   std::vector<Occluder> occluders;  ///< Building boxes, for per-camera occlusion culling.
   std::vector<Vertex> vertices;
   std::vector<DrawRange> tiles;
+  /// Each tile's objects (trees): drawn before the buildings they stand in front of.
+  std::vector<DrawRange> tile_objects;
   /// One per building (its roof cap first, as `small`): culled one by one, drawn before the
   /// tiles so that what they hide is depth-rejected.
   std::vector<DrawRange> buildings;

@@ -227,6 +227,7 @@ std::vector<CameraVisibility> VisibilityRenderer::Measure(const SceneSnapshot& s
     m.SetId(0);
     glBindVertexArray(m.static_buffer.vao);
     m.DrawRanges(view, m.scene.tiles, m.options.max_view_distance);
+    m.DrawRanges(view, m.scene.tile_objects, m.options.max_view_distance);
     m.DrawRanges(view, m.scene.buildings, m.options.max_view_distance);
     m.DrawRanges(view, m.scene.detail_tiles, m.options.detail_distance);
     glBindVertexArray(m.dynamic_buffer.vao);
