@@ -1300,13 +1300,16 @@ void MeshBuilder::LocalBox(const Pose2& frame, double cx, double cy, double leng
 void MeshBuilder::Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1) {
   const double n = Norm(normal);
   const Point3 nn{normal.x / n, normal.y / n, 0.0};
-  const Point3 p[4] = {P(a, z0), P(b, z0), P(b, z1), P(a, z1)};
-  Emit(p[0], nn);
-  Emit(p[1], nn);
-  Emit(p[2], nn);
-  Emit(p[0], nn);
-  Emit(p[2], nn);
-  Emit(p[3], nn);
+  EmitQuad({P(a, z0), P(b, z0), P(b, z1), P(a, z1)}, nn);
+}
+
+void MeshBuilder::EmitQuad(const std::array<Point3, 4>& p, const Point3& n) {
+  Emit(p[0], n);
+  Emit(p[1], n);
+  Emit(p[2], n);
+  Emit(p[0], n);
+  Emit(p[2], n);
+  Emit(p[3], n);
 }
 
 void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0, double z1) {
@@ -1318,14 +1321,7 @@ void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0,
   Wall(bl, br, -f, z0, z1);
   Wall(fl, bl, l, z0, z1);
   Wall(br, fr, -l, z0, z1);
-  const Point3 up{0.0, 0.0, 1.0};
-  const Point3 top[4] = {P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)};
-  Emit(top[0], up);
-  Emit(top[1], up);
-  Emit(top[2], up);
-  Emit(top[0], up);
-  Emit(top[2], up);
-  Emit(top[3], up);
+  EmitQuad({P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)}, {0.0, 0.0, 1.0});
 }
 
 void MeshBuilder::Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset,

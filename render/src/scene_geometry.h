@@ -93,6 +93,8 @@ class MeshBuilder {
 
  private:
   void Emit(const Point3& p, const Point3& n);
+  /// Two triangles (0, 1, 2) and (0, 2, 3) of a quad with one normal.
+  void EmitQuad(const std::array<Point3, 4>& p, const Point3& n);
   std::vector<Vertex> vertices_;
   Rgb colour_{200, 200, 200};
   SemanticClass semantic_{SemanticClass::kUnlabeled};

@@ -18,13 +18,11 @@
 namespace loopbench::agents {
 namespace {
 
-constexpr double kDt = 0.05;          // s per tick, as the runner's 20 Hz
-constexpr double kFlowX = 40.0;       // m: x of the flow lane's centre line
-constexpr double kCarLength = 4.5;    // m
-constexpr double kCarWidth = 1.9;     // m
-constexpr double kEgoStart = 20.0;    // m: x of the ego's centre at the start
-constexpr double kTopAccel = 3.5;     // m/s^2 at full throttle from rest
-constexpr double kFullBraking = 8.0;  // m/s^2 at full brake
+constexpr double kDt = 0.05;        // s per tick, as the runner's 20 Hz
+constexpr double kFlowX = 40.0;     // m: x of the flow lane's centre line
+constexpr double kCarLength = 4.5;  // m
+constexpr double kCarWidth = 1.9;   // m
+constexpr double kEgoStart = 20.0;  // m: x of the ego's centre at the start
 
 struct Outcome {
   bool collided{false};
@@ -77,10 +75,7 @@ Outcome RunCrossing(double flow_speed, double spacing, double first_ahead, doubl
     observation.ego.pose = {{ego_x, 0.0}, 0.0};
     observation.ego.velocity = {ego_v, 0.0};
     const VehicleControl control = expert.Step(observation);
-    double a = control.throttle * kTopAccel * std::max(0.2, 1.0 - ego_v / 40.0) -
-               control.brake * kFullBraking;
-    if (ego_v > 0.0) a -= 0.15 + 0.0025 * ego_v * ego_v;
-    ego_v = std::max(ego_v + a * kDt, 0.0);
+    ego_v = std::max(ego_v + test_scene::EgoAcceleration(control, ego_v) * kDt, 0.0);
     ego_x += ego_v * kDt;
     outcome.max_front = std::max(outcome.max_front, ego_x + ego_half_length);
     if (ego_v < 0.05) outcome.stood_at.push_back(ego_x);

@@ -24,8 +24,6 @@ namespace {
 constexpr double kDt = 0.05;          // s per tick, as the runner's 20 Hz
 constexpr double kCarLength = 4.5;    // m
 constexpr double kCarWidth = 1.9;     // m
-constexpr double kTopAccel = 3.5;     // m/s^2 at full throttle from rest
-constexpr double kFullBraking = 8.0;  // m/s^2 at full brake
 constexpr double kRampLength = 60.0;  // m of x over which the ramp comes up to the lane
 constexpr double kRampOffset = 15.0;  // m the ramp starts to the right of the lane
 
@@ -42,6 +40,13 @@ bool Overlap(const Pose2& a, double a_length, double a_width, const Pose2& b, do
     if (std::abs(Dot(d, axis)) > ra + rb) return false;
   }
   return true;
+}
+
+/// Whether the ego, at `pose`, touches any of `actors`.
+bool TouchesAny(const Pose2& pose, const EgoState& ego, const std::vector<ActorView>& actors) {
+  return std::any_of(actors.begin(), actors.end(), [&](const ActorView& car) {
+    return Overlap(pose, ego.length, ego.width, car.pose, car.length, car.width);
+  });
 }
 
 /// A route along +x at y = 0, from x = -50 to 400; with `ramp`, its first part is an on-ramp
@@ -99,21 +104,13 @@ Outcome RunMerge(const DenseRoute& route, const Traffic& traffic, double start, 
     const double t = tick * kDt;
     actors = traffic(t);
     const Pose2 pose = pose_at(s);
-    for (const ActorView& car : actors) {
-      if (Overlap(pose, observation.ego.length, observation.ego.width, car.pose, car.length,
-                  car.width)) {
-        outcome.collided = true;
-      }
-    }
+    if (TouchesAny(pose, observation.ego, actors)) outcome.collided = true;
     observation.tick = tick;
     observation.time = t;
     observation.ego.pose = pose;
     observation.ego.velocity = pose.Forward() * v;
     const VehicleControl control = expert.Step(observation);
-    double a =
-        control.throttle * kTopAccel * std::max(0.2, 1.0 - v / 40.0) - control.brake * kFullBraking;
-    if (v > 0.0) a -= 0.15 + 0.0025 * v * v;
-    v = std::max(v + a * kDt, 0.0);
+    v = std::max(v + test_scene::EgoAcceleration(control, v) * kDt, 0.0);
     s += v * kDt;
     outcome.max_front_x =
         std::max(outcome.max_front_x, pose.ToWorld({observation.ego.length / 2.0, 0.0}).x);
@@ -275,21 +272,13 @@ LaneOutcome RunLaneChange(const DenseRoute& route, const Traffic& traffic, doubl
   for (int tick = 0; tick * kDt < duration; ++tick) {
     const double t = tick * kDt;
     scene.actors = traffic(t);
-    for (const ActorView& car : scene.actors) {
-      if (Overlap(pose, observation.ego.length, observation.ego.width, car.pose, car.length,
-                  car.width)) {
-        outcome.collided = true;
-      }
-    }
+    if (TouchesAny(pose, observation.ego, scene.actors)) outcome.collided = true;
     observation.tick = tick;
     observation.time = t;
     observation.ego.pose = pose;
     observation.ego.velocity = pose.Forward() * v;
     const VehicleControl control = expert.Step(observation);
-    double a =
-        control.throttle * kTopAccel * std::max(0.2, 1.0 - v / 40.0) - control.brake * kFullBraking;
-    if (v > 0.0) a -= 0.15 + 0.0025 * v * v;
-    v = std::max(v + a * kDt, 0.0);
+    v = std::max(v + test_scene::EgoAcceleration(control, v) * kDt, 0.0);
     const double wheel = -control.steer * kMaxSteerAngle;  // CARLA's steer: positive right
     pose.heading += v / kWheelbase * std::tan(wheel) * kDt;
     pose.position = pose.position + pose.Forward() * (v * kDt);

@@ -4,6 +4,7 @@
 // scene owns.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "loopbench/agents/planner.h"
@@ -18,6 +19,17 @@ inline DenseRoute StraightRoute(int length_m, double limit = 13.89) {
         {{{static_cast<double>(i), 0.0}, 0.0}, RoadOption::kLaneFollow, false, limit});
   }
   return route;
+}
+
+/// m/s^2 the tests' ego gets from `control` at `speed` m/s: the vehicle model's throttle
+/// authority (3.5 m/s^2 from rest, fading with speed), its drag and full braking (8 m/s^2).
+inline double EgoAcceleration(const VehicleControl& control, double speed) {
+  constexpr double kTopAccel = 3.5;
+  constexpr double kFullBraking = 8.0;
+  double a = control.throttle * kTopAccel * std::max(0.2, 1.0 - speed / 40.0) -
+             control.brake * kFullBraking;
+  if (speed > 0.0) a -= 0.15 + 0.0025 * speed * speed;
+  return a;
 }
 
 /// A route, the privileged lists and an observation pointing at them. Not copyable: the
