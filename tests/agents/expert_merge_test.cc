@@ -49,6 +49,16 @@ bool TouchesAny(const Pose2& pose, const EgoState& ego, const std::vector<ActorV
   });
 }
 
+/// Puts the ego at `pose`, moving forward at `speed` m/s, at tick `tick`, and steps the expert.
+VehicleControl StepAt(ExpertPlanner& expert, Observation& observation, int tick, const Pose2& pose,
+                      double speed) {
+  observation.tick = tick;
+  observation.time = tick * kDt;
+  observation.ego.pose = pose;
+  observation.ego.velocity = pose.Forward() * speed;
+  return expert.Step(observation);
+}
+
 /// A route along +x at y = 0, from x = -50 to 400; with `ramp`, its first part is an on-ramp
 /// coming up from y = -kRampOffset (y = -offset (1 - x / kRampLength)^2, tangent to the lane
 /// where it joins).
@@ -105,11 +115,7 @@ Outcome RunMerge(const DenseRoute& route, const Traffic& traffic, double start, 
     actors = traffic(t);
     const Pose2 pose = pose_at(s);
     if (TouchesAny(pose, observation.ego, actors)) outcome.collided = true;
-    observation.tick = tick;
-    observation.time = t;
-    observation.ego.pose = pose;
-    observation.ego.velocity = pose.Forward() * v;
-    const VehicleControl control = expert.Step(observation);
+    const VehicleControl control = StepAt(expert, observation, tick, pose, v);
     v = std::max(v + test_scene::EgoAcceleration(control, v) * kDt, 0.0);
     s += v * kDt;
     outcome.max_front_x =
@@ -273,11 +279,7 @@ LaneOutcome RunLaneChange(const DenseRoute& route, const Traffic& traffic, doubl
     const double t = tick * kDt;
     scene.actors = traffic(t);
     if (TouchesAny(pose, observation.ego, scene.actors)) outcome.collided = true;
-    observation.tick = tick;
-    observation.time = t;
-    observation.ego.pose = pose;
-    observation.ego.velocity = pose.Forward() * v;
-    const VehicleControl control = expert.Step(observation);
+    const VehicleControl control = StepAt(expert, observation, tick, pose, v);
     v = std::max(v + test_scene::EgoAcceleration(control, v) * kDt, 0.0);
     const double wheel = -control.steer * kMaxSteerAngle;  // CARLA's steer: positive right
     pose.heading += v / kWheelbase * std::tan(wheel) * kDt;
