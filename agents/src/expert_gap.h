@@ -22,7 +22,7 @@ inline constexpr double kGoPlanAcceleration = 2.5;
 
 /// The state the gap acceptance keeps from tick to tick.
 struct GapState {
-  bool committed{false};  ///< A gap was accepted: drive off at kGoAcceleration.
+  bool committed{false};  ///< A gap was accepted: drive off at `acceleration`.
   double until_arc{0.0};  ///< m of route arc the ego's centre must pass to end it.
   /// The ego is moving inside a path that an actor reaches soon: out of it at full pace,
   /// above the speed it would otherwise want.

@@ -401,12 +401,15 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   // that leaves the most. Each is also planned a little slower than commanded (the throttle
   // fades with speed): the ego's real course lies between, and both must clear.
   const double duration = params_.conflict_horizon + 2.0;
-  double best_clearance = -1.0;
+  // With nothing crossing the path there is nothing to weigh: the brisk drive-off clears.
+  double best_clearance = 1e9;
   double best_acceleration = expert::kGoAcceleration;
+  expert::GoProfile best;  // the chosen drive-off, planned slower (for the per-actor waits)
+  if (!crossings.empty()) best_clearance = -1.0;
   for (const double a : expert::kGoAccelerations) {
+    if (crossings.empty()) break;
     const expert::GoProfile fast = expert::DriveOff(s_ego, speed, duration, go_cap, a);
-    const expert::GoProfile slow =
-        expert::DriveOff(s_ego, speed, duration, go_cap, a - kGoUncertainty);
+    expert::GoProfile slow = expert::DriveOff(s_ego, speed, duration, go_cap, a - kGoUncertainty);
     double clearance = 1e9;
     for (const Crossing& c : crossings) {
       clearance = std::min({clearance, expert::TimeClearance(c.occupancies, fast),
@@ -415,11 +418,10 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     if (clearance > best_clearance + 1e-6) {
       best_clearance = clearance;
       best_acceleration = a;
+      best = std::move(slow);
     }
     if (clearance >= margin + kAmpleClearance) break;
   }
-  const expert::GoProfile best =
-      expert::DriveOff(s_ego, speed, duration, go_cap, best_acceleration - kGoUncertainty);
 
   for (const Crossing& c : crossings) {
     if (best_clearance >= margin) break;  // driving off now clears every actor with the margin
