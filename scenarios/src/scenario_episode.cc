@@ -410,7 +410,7 @@ struct ScenarioEpisode::Impl {
       }
       return at(index);
     }
-    if (lane == "opposite" || lane == "opposite_rightmost") {
+    if (lane == "opposite" || lane == "opposite_rightmost" || lane == "opposite_any") {
       int best = -1;
       double best_offset = kInf;
       for (const auto& candidate : network.LanesWithin(base, 12.0, routes::LaneType::kDriving)) {
@@ -422,6 +422,19 @@ struct ScenarioEpisode::Impl {
         }
       }
       if (best < 0) throw ResolveError(mark, "no opposite-direction lane at " + where);
+      if (lane == "opposite_any") {
+        // Bench2Drive draws a flow's source among the opposite entry lanes (catalogue E1). One
+        // draw an episode, counted from the centre line, so that a flow's source and its sink
+        // across the junction name the same lane.
+        std::vector<int> lanes{best};
+        for (int next = AdjacentLane(network, lanes.back(), -1);
+             next >= 0 &&
+             network.lanes()[static_cast<size_t>(next)].type == routes::LaneType::kDriving;
+             next = AdjacentLane(network, lanes.back(), -1)) {
+          lanes.push_back(next);
+        }
+        return at(lanes[MixSeed(seed, std::string_view("opposite_any")) % lanes.size()]);
+      }
       if (lane == "opposite_rightmost") {
         // The opposite lanes' own rightmost driving lane (the one that turns right).
         for (int next = AdjacentLane(network, best, -1);

@@ -40,8 +40,8 @@ const HookSpec* FindHook(const std::string& name);
 
 /// The words `lane:` takes in a placement.
 inline const std::set<std::string> kLaneWords = {
-    "route",    "right",   "left",      "opposite", "opposite_rightmost",
-    "sidewalk", "parking", "rightmost", "bike"};
+    "route",        "right",    "left",    "opposite",  "opposite_rightmost",
+    "opposite_any", "sidewalk", "parking", "rightmost", "bike"};
 
 /// Actor kinds and the models each takes; the first-listed default is DefaultModel.
 const std::map<std::string, std::set<std::string>>& KindModels();

@@ -11,8 +11,8 @@ parameters:
   crossing: {default: 22, unit: m}  # straight across the junction, entry to the far side
 points:
   entry: {from: junction_entry}
-  source: {point: entry, s: $crossing + 4 * $flow_speed, lane: opposite}
-  sink: {from: junction_entry, s: -2.5 * $flow_speed, lane: opposite}
+  source: {point: entry, s: $crossing + 4 * $flow_speed, lane: opposite_any}
+  sink: {from: junction_entry, s: -2.5 * $flow_speed, lane: opposite_any}
 background:
   - change_opposite_behavior: {active: false}
 behaviour:

@@ -486,6 +486,38 @@ TEST(ScenarioEngine, SignalisedLeftTurnFreezesLightsAndRunsAFlowThatNeverYields)
   EXPECT_TRUE(checked);
 }
 
+// Bench2Drive draws the left turn's oncoming flow among the opposite entry lanes (catalogue
+// E1): over seeds the flow comes down each of town08_dos_wide's three northbound lanes, and
+// each car keeps its lane straight through the junction (source and sink name the same lane).
+TEST(ScenarioEngine, LeftTurnFlowDrawsItsLaneAmongTheOppositeLanesAndGoesStraight) {
+  std::set<int> lanes_drawn;  // x (m) of the northbound lane, rounded
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    ScenarioRun run(kSuites / "bench2drive220/SignalizedJunctionLeftTurn_2.yaml", seed);
+    run.Drive(0.0, 0.05);
+    run.Drive(8.0, 1.0);
+    ASSERT_TRUE(run.episode().triggered()) << "seed " << seed;
+    run.Drive(0.0, 10.0);  // the first car is through the junction (0, 0)
+    const ScenarioActorState* first = nullptr;
+    for (const auto& actor : run.episode().actors()) {
+      if (actor.name.starts_with("flow") && actor.visible &&
+          (first == nullptr || actor.pose.position.y > first->pose.position.y)) {
+        first = &actor;
+      }
+    }
+    ASSERT_NE(first, nullptr) << "seed " << seed;
+    ASSERT_GT(first->pose.position.y, 5.0) << "seed " << seed << ": not yet across";
+    const auto spawn =
+        std::find_if(run.world.spawns.begin(), run.world.spawns.end(),
+                     [](const ActorSpawn& s) { return s.name.find("flow") != std::string::npos; });
+    ASSERT_NE(spawn, run.world.spawns.end());
+    EXPECT_LT(spawn->pose.position.y, -20.0) << "seed " << seed << ": source south of the junction";
+    EXPECT_NEAR(first->pose.position.x, spawn->pose.position.x, 0.3) << "seed " << seed;
+    EXPECT_GT(spawn->pose.position.x, 0.0) << "seed " << seed << ": an opposite (northbound) lane";
+    lanes_drawn.insert(static_cast<int>(std::lround(spawn->pose.position.x)));
+  }
+  EXPECT_EQ(lanes_drawn.size(), 3u);
+}
+
 TEST(ScenarioEngine, ConstructionObstacleTwoWaysDisablesTheWrongLaneTestAndTimesOut) {
   ScenarioRun run(kSuites / "bench2drive220/ConstructionObstacleTwoWays_2.yaml");
   // Hidden cones appear at T; the ego stops short of the site and waits out the 240 s.
