@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "loopbench/common/vec2.h"
@@ -47,6 +48,60 @@ struct PathOccupancy {
   double low{0.0};   ///< m of route arc.
   double high{0.0};  ///< m of route arc.
 };
+
+/// Scenario cars that appear at one place (a flow's source, inside the ego's view) one after
+/// another and follow one path. The next car is expected no sooner than the shortest headway
+/// seen, so a gap that a car not yet there would close is not taken (the ego had driven off
+/// into such gaps, stopped again when the car appeared, and lost its run-up).
+struct Stream {
+  Vec2 source;              ///< m: where its cars appeared.
+  double newest_time{0.0};  ///< s when it appeared.
+  double min_headway{1e9};  ///< s between appearances: the shortest seen.
+  double max_headway{0.0};  ///< s: the longest seen.
+  int cars{1};              ///< Appearances seen.
+  double speed{0.0};        ///< m/s of its cars, as last seen.
+  bool joins{false};        ///< Its path joins the route going the ego's way.
+  bool oncoming{false};     ///< Its cars come towards the ego on its road.
+  /// By age (kStreamAgeStep s buckets since appearing): the arcs (m) of route its cars cover
+  /// then; low > high where they cover none. Learnt from the predictions of its cars.
+  std::vector<std::pair<double, double>> profile;
+};
+
+inline constexpr double kStreamAgeStep = 0.1;  ///< s: Stream::profile's bucket.
+
+/// Records in the stream's profile where a car of it `age` s old covers the route over its
+/// predicted `occupancies` (times from now).
+inline void LearnStream(Stream& stream, double age, const std::vector<PathOccupancy>& occupancies) {
+  for (const PathOccupancy& o : occupancies) {
+    const auto bucket =
+        static_cast<size_t>(std::lround(std::max(age + o.time, 0.0) / kStreamAgeStep));
+    if (bucket >= stream.profile.size()) stream.profile.resize(bucket + 1, {1e18, -1e18});
+    stream.profile[bucket] = {o.low, o.high};
+  }
+}
+
+/// Where the stream's next cars, not yet there, may cover the route within `horizon` s of
+/// `now`: the first no sooner than the shortest headway after the newest car (now, once that
+/// is past), the next ones a shortest headway apart. None before two cars have been seen, or
+/// once the newest is `pause` s older than the longest headway seen (the stream has ended).
+inline std::vector<PathOccupancy> StreamOccupancies(const Stream& stream, double now,
+                                                    double horizon, double pause) {
+  std::vector<PathOccupancy> occupancies;
+  if (stream.cars < 2 || stream.min_headway < kStreamAgeStep) return occupancies;
+  if (now - stream.newest_time > stream.max_headway + pause) return occupancies;
+  const double first = std::max(stream.newest_time + stream.min_headway - now, 0.0);
+  for (double appear = first; appear <= horizon; appear += stream.min_headway) {
+    for (size_t k = 0; k < stream.profile.size(); ++k) {
+      const auto& [low, high] = stream.profile[k];
+      const double time = appear + static_cast<double>(k) * kStreamAgeStep;
+      if (time > horizon) break;
+      if (low <= high) occupancies.push_back({time, low, high});
+    }
+  }
+  std::sort(occupancies.begin(), occupancies.end(),
+            [](const PathOccupancy& a, const PathOccupancy& b) { return a.time < b.time; });
+  return occupancies;
+}
 
 inline constexpr double kGoProfileStep = 0.1;  ///< s between GoProfile entries.
 

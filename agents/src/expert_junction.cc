@@ -55,6 +55,8 @@ constexpr double kNextLaneMax = 5.0;     // m from the route: the next lane, no 
 constexpr double kTurnOff = 0.6;         // rad from the car's heading: the route has left its way
 constexpr double kTurnLookahead = 25.0;  // m ahead where such a turn counts
 constexpr double kCutMargin = 1.0;       // m kept between the car's front and the ego's rear
+constexpr double kSameSource = 4.0;      // m: cars appearing this close come from one source
+constexpr double kStreamPause = 1.0;     // s past the longest headway seen: the stream has ended
 
 /// Whether a car in the next lane, at route arc `s_actor` m (its centre projected on the
 /// route), would reach the ego's rear before the ego, driving off as `go` says, has turned out
@@ -117,8 +119,34 @@ ExpertPlanner::Leader ExpertPlanner::MergeLeader(const Observation& observation)
   return {};
 }
 
+void ExpertPlanner::NoteAppearance(const ActorView& actor, double time, Track& track) {
+  track.first_seen = time;
+  if (actor.background || actor.kind != ActorKind::kVehicle ||
+      actor.subtype == ActorSubtype::kBicycle) {
+    return;
+  }
+  for (size_t i = 0; i < streams_.size(); ++i) {
+    expert::Stream& stream = streams_[i];
+    if (Distance(stream.source, actor.pose.position) > kSameSource) continue;
+    const double headway = time - stream.newest_time;
+    stream.min_headway = std::min(stream.min_headway, headway);
+    stream.max_headway = std::max(stream.max_headway, headway);
+    stream.newest_time = time;
+    ++stream.cars;
+    track.stream = static_cast<int>(i);
+    return;
+  }
+  expert::Stream stream;
+  stream.source = actor.pose.position;
+  stream.newest_time = time;
+  streams_.push_back(std::move(stream));
+  track.stream = static_cast<int>(streams_.size() - 1);
+}
+
 void ExpertPlanner::UpdateTracks(const Observation& observation) {
   if (observation.actors == nullptr) return;
+  // Actors there at the first look did not appear in view: they start no stream.
+  const bool first_look = tracks_.empty() && observation.time < 0.5;
   std::map<ActorId, Track> next;
   for (const ActorView& actor : *observation.actors) {
     Track track;
@@ -142,6 +170,12 @@ void ExpertPlanner::UpdateTracks(const Observation& observation) {
         track.yaw_rate = last.yaw_rate;
         track.acceleration = last.acceleration;
       }
+      track.first_seen = last.first_seen;
+      track.stream = last.stream;
+    } else if (!first_look) {
+      NoteAppearance(actor, observation.time, track);
+    } else {
+      track.first_seen = observation.time;
     }
     next.emplace(actor.id, track);
   }
@@ -368,6 +402,10 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
         break;
       }
     }
+    if (track.stream >= 0 && crossing.stream) {
+      expert::LearnStream(streams_[static_cast<size_t>(track.stream)],
+                          observation.time - track.first_seen, occupancies);
+    }
     if (occupancies.empty()) continue;
     if (s_max < s_ego) continue;  // only behind the ego: gone by
     // A path met close ahead: how the ego drives off now matters.
@@ -378,7 +416,34 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     crossing.joins =
         !oncoming && s_max - s_min > kJoinLength &&
         std::abs(WrapAngle(heading - points[IndexAt(arc_, s_max)].pose.heading)) < kSameWay;
+    if (track.stream >= 0 && crossing.stream) {
+      expert::Stream& stream = streams_[static_cast<size_t>(track.stream)];
+      stream.speed = crossing.speed;
+      stream.joins = crossing.joins;
+      stream.oncoming = crossing.oncoming;
+    }
     crossings.push_back(std::move(crossing));
+  }
+  // The cars of a stream not yet there, no sooner than its shortest headway after the last.
+  for (const expert::Stream& stream : streams_) {
+    Crossing phantom;
+    phantom.occupancies =
+        expert::StreamOccupancies(stream, observation.time, params_.conflict_horizon, kStreamPause);
+    if (phantom.occupancies.empty()) continue;
+    for (const expert::PathOccupancy& o : phantom.occupancies) {
+      phantom.s_min = std::min(phantom.s_min, o.low);
+      phantom.s_max = std::max(phantom.s_max, o.high);
+    }
+    if (phantom.s_max < s_ego) continue;
+    phantom.speed = stream.speed;
+    phantom.oncoming = stream.oncoming;
+    phantom.joins = stream.joins;
+    phantom.stream = true;
+    if (phantom.s_min - s_ego < kCommitRange) {
+      any_crossing = true;
+      zone_end = std::max(zone_end, phantom.s_max);
+    }
+    crossings.push_back(std::move(phantom));
   }
 
   // A path that joins the route going its way (a flow the ego turns into): past the join the
@@ -404,11 +469,14 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   // With nothing crossing the path there is nothing to weigh: the brisk drive-off clears.
   double best_clearance = 1e9;
   double best_acceleration = expert::kGoAcceleration;
-  expert::GoProfile best;  // the chosen drive-off, planned slower (for the per-actor waits)
+  // The chosen drive-off as commanded and planned slower: the per-actor waits check both, as
+  // the weighing does (a gap the slower course clears can still be entered too early).
+  expert::GoProfile best;
+  expert::GoProfile best_fast;
   if (!crossings.empty()) best_clearance = -1.0;
   for (const double a : expert::kGoAccelerations) {
     if (crossings.empty()) break;
-    const expert::GoProfile fast = expert::DriveOff(s_ego, speed, duration, go_cap, a);
+    expert::GoProfile fast = expert::DriveOff(s_ego, speed, duration, go_cap, a);
     expert::GoProfile slow = expert::DriveOff(s_ego, speed, duration, go_cap, a - kGoUncertainty);
     double clearance = 1e9;
     for (const Crossing& c : crossings) {
@@ -419,6 +487,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
       best_clearance = clearance;
       best_acceleration = a;
       best = std::move(slow);
+      best_fast = std::move(fast);
     }
     if (clearance >= margin + kAmpleClearance) break;
   }
@@ -426,7 +495,11 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   for (const Crossing& c : crossings) {
     if (best_clearance >= margin) break;  // driving off now clears every actor with the margin
     const auto& occupancies = c.occupancies;
-    const double t_conflict = expert::FirstConflict(occupancies, best, margin);
+    const double t_slow = expert::FirstConflict(occupancies, best, margin);
+    const double t_fast = expert::FirstConflict(occupancies, best_fast, margin);
+    const double t_conflict = t_slow < 0.0   ? t_fast
+                              : t_fast < 0.0 ? t_slow
+                                             : std::min(t_slow, t_fast);
     if (t_conflict < 0.0) continue;          // this one is cleared
     const double d_front = c.s_min - s_ego;  // m the ego can go before it touches the path
     if (d_front <= 0.0) {

@@ -27,6 +27,7 @@ void ExpertPlanner::Reset(std::uint64_t /*seed*/) {
   wait_index_ = 0;
   held_since_ = 0.0;
   tracks_.clear();
+  streams_.clear();
   stops_done_.clear();
   yielding_.clear();
   passing_.clear();

@@ -72,6 +72,8 @@ class ExpertPlanner final : public Planner {
     double yaw_rate{0.0};      ///< rad/s, smoothed.
     double acceleration{0.0};  ///< m/s^2 along the path, smoothed.
     double time{0.0};          ///< s when seen.
+    double first_seen{0.0};    ///< s when it appeared.
+    int stream{-1};            ///< Index in streams_, or -1.
   };
   Leader FindLeader(const Observation& observation) const;
   /// Plans a sideways pass around stopped scenario obstacles blocking the route ahead (once
@@ -101,6 +103,9 @@ class ExpertPlanner final : public Planner {
   // expert_junction.cc
   /// Updates tracks_ from this tick's actors.
   void UpdateTracks(const Observation& observation);
+  /// A vehicle seen for the first time at `time` s: its stream (streams_) when it is a
+  /// scenario car appearing where others have.
+  void NoteAppearance(const ActorView& actor, double time, Track& track);
   /// A virtual leader where the ego must stop for a stop sign it has not yet stopped at.
   Leader StopSignLeader(const Observation& observation);
   /// A virtual leader before the first place where another actor's predicted path meets the
@@ -145,12 +150,13 @@ class ExpertPlanner final : public Planner {
   double emergency_wait_speed_{1e9};     ///< m/s cap to fall behind a car in the lane moved to.
   std::vector<ActorId> yielding_;        ///< Actors given way to on the last tick.
   std::vector<std::string> stops_done_;  ///< Stop signs already stopped at (ids).
-  double pending_stop_arc_{1e18};       ///< m of arc where the ego must next stand for a stop sign.
-  double standing_since_{-1.0};         ///< s since the ego stands still; < 0 when moving.
-  expert::GapState gap_;                ///< Gap acceptance (expert_junction.cc).
-  std::vector<ActorId> gap_partners_;   ///< Actors whose paths the taken gap passes between.
-  std::vector<ActorId> merge_joining_;  ///< Vehicles joining the route ahead (expert_merge.cc).
-  std::vector<ActorId> merge_flow_;     ///< All cars of the active merge, front first.
+  double pending_stop_arc_{1e18};  ///< m of arc where the ego must next stand for a stop sign.
+  double standing_since_{-1.0};    ///< s since the ego stands still; < 0 when moving.
+  expert::GapState gap_;           ///< Gap acceptance (expert_junction.cc).
+  std::vector<expert::Stream> streams_;  ///< Flows seen appearing (expert_junction.cc).
+  std::vector<ActorId> gap_partners_;    ///< Actors whose paths the taken gap passes between.
+  std::vector<ActorId> merge_joining_;   ///< Vehicles joining the route ahead (expert_merge.cc).
+  std::vector<ActorId> merge_flow_;      ///< All cars of the active merge, front first.
   bool merge_active_{false};
   double merge_floor_{-1e9};                ///< m/s^2 the ego keeps at least while merging ahead.
   double merge_keep_speed_{0.0};            ///< m/s to keep ahead of a car that will not brake.
