@@ -33,10 +33,11 @@ struct Outcome {
 
 /// Runs the expert for `duration` s against a flow going +y along x = kFlowX at `flow_speed`
 /// m/s, the cars' centres `spacing` m apart, the first `first_ahead` s from the ego's path;
-/// the ego starts at x = `ego_start` m at `ego_speed` m/s.
+/// the ego starts at x = `ego_start` m at `ego_speed` m/s. Cars appear at y = `source_y` m
+/// (a flow's source; far off by default, as cars coming into view).
 Outcome RunCrossing(double flow_speed, double spacing, double first_ahead, double duration,
                     double ego_start = kEgoStart, double ego_speed = 0.0,
-                    const std::vector<StopSign>* stop_signs = nullptr) {
+                    const std::vector<StopSign>* stop_signs = nullptr, double source_y = -120.0) {
   test_scene::ExpertScene scene;
   scene.route = test_scene::StraightRoute(200);
   scene.observation.stop_signs = stop_signs;
@@ -53,11 +54,11 @@ Outcome RunCrossing(double flow_speed, double spacing, double first_ahead, doubl
   const double first_y = -first_ahead * flow_speed;
   for (int tick = 0; tick * kDt < duration; ++tick) {
     const double t = tick * kDt;
-    // The flow: every car that has entered the visible stretch y in [-120, 60].
+    // The flow: every car that has come out of its source, up to y = 60.
     actors.clear();
     for (int k = 0; k < 1000; ++k) {
       const double y = first_y - k * spacing + flow_speed * t;
-      if (y < -120.0) break;
+      if (y < source_y) break;
       if (y > 60.0) continue;
       ActorView car;
       car.id = ActorId{static_cast<std::uint32_t>(k + 1)};
@@ -140,6 +141,54 @@ TEST(ExpertJunction, DoesNotDriveIntoAFlowCarWhenArrivingAtSpeed) {
   // At 10 m/s from x = 0 the ego would be at the flow lane in about 4 s, as the first car.
   const Outcome outcome = RunCrossing(10.0, 24.0, 4.0, 20.0, 0.0, 10.0);
   EXPECT_FALSE(outcome.collided);
+}
+
+// A flow whose source is 15 m from the ego's path (1.5 s at 10 m/s), its cars 1.8 s apart:
+// each car has crossed before the next one exists, and the gap behind it looks open. The
+// expert takes the stream to go on at the headway it has seen: it never drives into the lane.
+TEST(ExpertJunction, ExpectsTheNextCarOfAStreamBeforeItAppears) {
+  const Outcome outcome = RunCrossing(10.0, 18.0, 1.0, 40.0, kEgoStart, 0.0, nullptr, -15.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_LT(outcome.max_front, kFlowX - kCarWidth / 2.0) << "entered the flow lane";
+  // Nor does it creep up to the lane in false starts, losing the run-up a gap would need
+  // (without the stream it stood with its front 0.2 m from the lane).
+  ASSERT_FALSE(outcome.stood_at.empty());
+  for (const double x : outcome.stood_at) {
+    EXPECT_LT(x + 2.45, kFlowX - kCarWidth / 2.0 - 2.0) << "crept up to the lane";
+  }
+}
+
+// The same stream 3.3 s apart leaves room enough: the expert still gets across.
+TEST(ExpertJunction, CrossesAStreamFromANearSourceThroughGapsLargeEnough) {
+  const Outcome outcome = RunCrossing(10.0, 33.0, 1.0, 40.0, kEgoStart, 0.0, nullptr, -15.0);
+  EXPECT_FALSE(outcome.collided);
+  EXPECT_GE(outcome.crossed_at, 0.0) << "never got across; front reached x = " << outcome.max_front;
+}
+
+// Where the next car of a stream is expected: the shortest headway seen after the newest, on
+// the path its cars took; at once when it is overdue; not at all once the stream has paused
+// longer than it ever did.
+TEST(ExpertGap, AStreamsNextCarIsExpectedAShortestHeadwayAfterItsNewest) {
+  expert::Stream stream;
+  stream.cars = 3;
+  stream.newest_time = 10.0;
+  stream.min_headway = 2.0;
+  stream.max_headway = 3.0;
+  // Its cars cover route arcs 30..35 from 1.5 s to 1.7 s after appearing.
+  stream.profile.assign(18, {1e18, -1e18});
+  for (size_t k = 15; k <= 17; ++k) stream.profile[k] = {30.0, 35.0};
+  const auto soon = expert::StreamOccupancies(stream, 10.5, 6.0, 1.0);
+  ASSERT_FALSE(soon.empty());
+  EXPECT_NEAR(soon.front().time, 1.5 + 1.5, 1e-9);  // appears at 12.0, covers from 13.5
+  EXPECT_EQ(soon.front().low, 30.0);
+  EXPECT_EQ(soon.front().high, 35.0);
+  EXPECT_NEAR(soon[3].time, 1.5 + 2.0 + 1.5, 1e-9);  // and the one after, 2 s later
+  const auto overdue = expert::StreamOccupancies(stream, 12.5, 6.0, 1.0);
+  ASSERT_FALSE(overdue.empty());
+  EXPECT_NEAR(overdue.front().time, 1.5, 1e-9);                            // may appear any moment
+  EXPECT_TRUE(expert::StreamOccupancies(stream, 14.5, 6.0, 1.0).empty());  // paused 4.5 s
+  stream.cars = 1;                                                         // no headway seen yet
+  EXPECT_TRUE(expert::StreamOccupancies(stream, 10.5, 6.0, 1.0).empty());
 }
 
 // The drive-offs are weighed by how much time they leave around each actor: exactly the
