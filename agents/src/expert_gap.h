@@ -21,6 +21,11 @@ inline constexpr double kGoAcceleration = 3.0;
 /// m/s^2 the acceptance assumes: a little less than commanded, for the throttle's fade.
 inline constexpr double kGoPlanAcceleration = 2.5;
 
+/// m/s^2 of lateral acceleration in curves while a gap taken from the line (standing) is driven
+/// through: a turn across or into a flow is driven briskly, to be out of its way (the usual
+/// curve speed keeps 2.5; Bench2Drive's comfort bound is 4.89).
+inline constexpr double kBriskCurveLateralAcceleration = 3.5;
+
 /// The state the gap acceptance keeps from tick to tick.
 struct GapState {
   bool committed{false};  ///< A gap was accepted: drive off at `acceleration`.
@@ -34,6 +39,8 @@ struct GapState {
   double margin{1e9};  ///< s: the time margin the accepted gap was taken with.
   /// m/s the ego keeps at least once in a flow it joined, whose cars do not brake for it.
   double keep_speed{0.0};
+  /// Taken standing: curves are driven at kBriskCurveLateralAcceleration until it ends.
+  bool brisk_curves{false};
 };
 
 /// m/s^2 of the drive-offs the gap acceptance weighs, briskest first: a gap in a stream can

@@ -41,6 +41,7 @@ constexpr double kCommitRange = 15.0;        // m ahead where a crossing makes t
 constexpr double kSpeedWindow = 30.0;        // m ahead whose curves and limits cap the speed (Step)
 constexpr double kChord = 6.0;               // m of route the curvature is measured over
 constexpr double kCurveLateralAcceleration = 2.5;  // m/s^2 in curves (Step's curve speed)
+constexpr double kStandstill = 1.0;       // m/s: slower, a gap taken is a drive-off from the line
 constexpr double kHoldHorizon = 3.0;      // s: standing in a path, hold for actors this close
 constexpr double kOncomingAngle = 2.6;    // rad: heading this far from the route's is oncoming
 constexpr double kOncomingLateral = 4.0;  // m from the route: on the ego's road
@@ -229,7 +230,7 @@ ExpertPlanner::Leader ExpertPlanner::StopSignLeader(const Observation& observati
 }
 
 ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observation,
-                                                    double desired_speed) {
+                                                    double held_speed) {
   Leader leader;
   if (observation.actors == nullptr) return leader;
   const DenseRoute& route = *observation.dense_route;
@@ -261,6 +262,10 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
   // (curvature over chords, as a polyline's kinks overstate it) within kSpeedWindow m, or
   // whatever lower cap holds it now.
   const size_t last = std::min(IndexAt(arc_, arc_[end - 1] + kSpeedWindow) + 1, points.size());
+  // A gap taken from the line is driven through with brisk curves (Step does so too).
+  const bool brisk = speed < kStandstill || (gap_.committed && gap_.brisk_curves);
+  const double lateral_acceleration =
+      brisk ? expert::kBriskCurveLateralAcceleration : kCurveLateralAcceleration;
   std::vector<double> point_speed(last - first, 0.0);
   std::vector<double> curve_speed(last - first, 1e9);
   for (size_t i = first; i < last; ++i) {
@@ -270,8 +275,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     const double curvature =
         span > 1.0 ? std::abs(WrapAngle(points[j].pose.heading - points[i].pose.heading)) / span
                    : 0.0;
-    curve_speed[i - first] =
-        curvature > 1e-4 ? std::sqrt(kCurveLateralAcceleration / curvature) : 1e9;
+    curve_speed[i - first] = curvature > 1e-4 ? std::sqrt(lateral_acceleration / curvature) : 1e9;
     point_speed[i - first] = std::min(points[i].speed_limit, curve_speed[i - first]);
   }
   const auto route_cap = [&](double s) {
@@ -288,7 +292,7 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     }
     return cap;
   };
-  const double other_cap = desired_speed < route_cap(s_ego) - 0.1 ? desired_speed : 1e9;
+  const double other_cap = held_speed;
   const expert::GoProfile go =
       expert::DriveOff(s_ego, speed, params_.conflict_horizon + 2.0,
                        [&](double s) { return std::max(std::min(route_cap(s), other_cap), 1.0); });
@@ -553,7 +557,10 @@ ExpertPlanner::Leader ExpertPlanner::ConflictLeader(const Observation& observati
     gap_.committed = true;
     gap_.until_arc = std::max(gap_.until_arc, zone_end);
     gap_.acceleration = gap_.clearing ? expert::kGoAcceleration : best_acceleration;
-    if (!was_committed) gap_.margin = margin;
+    if (!was_committed) {
+      gap_.margin = margin;
+      gap_.brisk_curves = speed < kStandstill;
+    }
     gap_.keep_speed = std::max(gap_.keep_speed, keep);
     gap_partners_.clear();
     for (const Crossing& c : crossings) gap_partners_.push_back(c.id);

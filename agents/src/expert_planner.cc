@@ -78,8 +78,9 @@ VehicleControl ExpertPlanner::Step(const Observation& route_observation) {
     PlanBypass(observation, observation.time - held_since_ >= params_.bypass_hold_time);
   }
   const double speed = ego.forward_speed();
-  double desired_speed = std::min(follower_.CurveSpeed(route, 30.0, 1e9),
-                                  expert::SpanCurveSpeed(route, follower_.index()));
+  const double route_speed = std::min(follower_.CurveSpeed(route, 30.0, 1e9),
+                                      expert::SpanCurveSpeed(route, follower_.index()));
+  double desired_speed = route_speed;
   if (bypass_.offset != 0.0) {
     // Pulling out from close behind the obstacle: slowly, so the car turns within the ramp.
     const bool pulling_out = follower_.index() < bypass_.full_start && emergency_.is_null();
@@ -108,13 +109,20 @@ VehicleControl ExpertPlanner::Step(const Observation& route_observation) {
   if (params_.react_to_actors && observation.actors != nullptr) nearer(MergeLeader(observation));
   Leader conflict;
   if (params_.yield_to_crossing && params_.react_to_actors) {
-    conflict = ConflictLeader(observation, desired_speed);
+    conflict = ConflictLeader(observation, desired_speed < route_speed - 0.1 ? desired_speed : 1e9);
     nearer(conflict);
   }
   // Keeping ahead of a merging car that will not brake for the ego outranks the curve speed
   // (and an occlusion's caution), as does keeping ahead of the cars of a flow joined at a
   // junction (expert_junction.cc).
   if (gap_.committed) desired_speed = std::max(desired_speed, gap_.keep_speed);
+  if (gap_.committed && gap_.brisk_curves) {
+    desired_speed = std::max(
+        desired_speed, std::min({follower_.CurveSpeed(route, 30.0, 1e9),
+                                 expert::SpanCurveSpeed(route, follower_.index(), 30.0,
+                                                        expert::kBriskCurveLateralAcceleration),
+                                 emergency_wait_speed_}));
+  }
   double acceleration = IdmAcceleration(speed, std::max(desired_speed, merge_keep_speed_), leader);
   // A gap taken across or into other traffic is driven through at the pace its timing was
   // weighed for (expert_junction.cc). Not when something ahead (a leader, a red light) already

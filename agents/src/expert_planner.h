@@ -109,8 +109,10 @@ class ExpertPlanner final : public Planner {
   /// A virtual leader where the ego must stop for a stop sign it has not yet stopped at.
   Leader StopSignLeader(const Observation& observation);
   /// A virtual leader before the first place where another actor's predicted path meets the
-  /// ego's within the time margin, unless the ego can no longer stop before it.
-  Leader ConflictLeader(const Observation& observation, double desired_speed);
+  /// ego's within the time margin, unless the ego can no longer stop before it. `held_speed`
+  /// m/s: a cap below the route's speed limits and curves that holds the ego now (an
+  /// obstacle's pass, an emergency vehicle, an occlusion), 1e9 when there is none.
+  Leader ConflictLeader(const Observation& observation, double held_speed);
   /// Speed cap (m/s) while large vehicles beside the path hide the junction ahead: low enough
   /// to stop before it for an actor that comes out from behind them. Huge when unobstructed.
   double OcclusionSpeedCap(const Observation& observation) const;
