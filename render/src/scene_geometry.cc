@@ -917,6 +917,31 @@ Rgb ClothesColour(ActorId id, std::uint64_t part) {
   return kClothes[MixSeed(part, id.value) % std::size(kClothes)];
 }
 
+// A vehicle lamp: one upright quad `x` metres along the frame (facing forward where x > 0, back
+// where x < 0), `width` wide round y = cy. The thin box it replaces showed little more than
+// this face but cost five faces of per-triangle rasteriser work.
+void Lamp(MeshBuilder& mesh, const Pose2& frame, double x, double cy, double width, double z0,
+          double z1) {
+  const Vec2 a = frame.ToWorld({x, cy - 0.5 * width});
+  const Vec2 b = frame.ToWorld({x, cy + 0.5 * width});
+  mesh.Wall(a, b, frame.Forward() * (x > 0.0 ? 1.0 : -1.0), z0, z1);
+}
+
+// A wheel: a box of `diameter` x `diameter` standing on the road, `width` wide, at (cx, cy) in
+// the frame, without its top face, which lies inside the body above it.
+void Wheel(MeshBuilder& mesh, const Pose2& frame, double cx, double cy, double diameter,
+           double width) {
+  const Pose2 at{frame.ToWorld({cx, cy}), frame.heading};
+  const Vec2 f = at.Forward() * (0.5 * diameter);
+  const Vec2 l = at.Left() * (0.5 * width);
+  const Vec2 c = at.position;
+  const Vec2 fl = c + f + l, fr = c + f - l, bl = c - f + l, br = c - f - l;
+  mesh.Wall(fr, fl, f, 0.0, diameter);
+  mesh.Wall(bl, br, -f, 0.0, diameter);
+  mesh.Wall(fl, bl, l, 0.0, diameter);
+  mesh.Wall(br, fr, -l, 0.0, diameter);
+}
+
 // Beacons on the roof of an emergency vehicle with its lights on: red and blue, swapping
 // every 5 ticks.
 void Beacons(MeshBuilder& mesh, const Pose2& pose, double x, double width, double top,
@@ -943,7 +968,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
   mesh.SetMaterial(kTyre, cls);
   for (const double fx : {0.5 * l - 0.85, -(0.5 * l - 0.85)}) {
     for (const double fy : {0.5 * w - 0.14, -(0.5 * w - 0.14)}) {
-      mesh.LocalBox(pose, fx, fy, 0.64, 0.26, 0.0, 0.64);
+      Wheel(mesh, pose, fx, fy, 0.64, 0.26);
     }
   }
   mesh.SetMaterial(paint, cls);
@@ -961,7 +986,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
   // Head lamps glow at night; tail lamps are bright while the car stands (held on its brakes).
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.38, -(0.5 * w - 0.38)}) {
-    mesh.LocalBox(pose, 0.5 * l, fy, 0.04, 0.34, 0.68, 0.84);
+    Lamp(mesh, pose, 0.5 * l + 0.02, fy, 0.34, 0.68, 0.84);
   }
   const bool braking = Norm(actor.velocity) < 0.5;
   if (braking) {
@@ -970,7 +995,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
     mesh.SetMaterial({130, 15, 12}, cls, Shading::kNightGlow);
   }
   for (const double fy : {0.5 * w - 0.3, -(0.5 * w - 0.3)}) {
-    mesh.LocalBox(pose, -0.5 * l, fy, 0.04, 0.3, 0.74, 0.9);
+    Lamp(mesh, pose, -(0.5 * l + 0.02), fy, 0.3, 0.74, 0.9);
   }
 }
 
@@ -983,7 +1008,7 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint
   mesh.SetMaterial(kTyre, cls);
   for (const double fx : {0.5 * l - 1.4, -(0.5 * l - 1.6), -(0.5 * l - 2.9)}) {
     for (const double fy : {0.5 * w - 0.2, -(0.5 * w - 0.2)}) {
-      mesh.LocalBox(pose, fx, fy, 1.0, 0.34, 0.0, 1.0);
+      Wheel(mesh, pose, fx, fy, 1.0, 0.34);
     }
   }
   const Rgb paint = VehicleColour(actor.id);
@@ -1003,11 +1028,11 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint
   if (beacons) Beacons(mesh, pose, 0.5 * l - 1.15, w, bus ? 3.1 : 2.8, cls, frame);
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.35, -(0.5 * w - 0.35)}) {
-    mesh.LocalBox(pose, 0.5 * l, fy, 0.06, 0.3, 0.7, 0.9);
+    Lamp(mesh, pose, 0.5 * l + 0.03, fy, 0.3, 0.7, 0.9);
   }
   mesh.SetMaterial({130, 15, 12}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.3, -(0.5 * w - 0.3)}) {
-    mesh.LocalBox(pose, -0.5 * l, fy, 0.06, 0.3, 0.8, 1.0);
+    Lamp(mesh, pose, -(0.5 * l + 0.03), fy, 0.3, 0.8, 1.0);
   }
 }
 
