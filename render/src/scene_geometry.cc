@@ -505,11 +505,37 @@ class StaticBuilder {
     return false;
   }
 
+  // A building in a row along a sidewalk, in the row's frame (x along the street from the
+  // row's start, y to its left: the building lies at negative y).
+  struct Placed {
+    Pose2 row;
+    double x0{0.0}, x1{0.0}, y0{0.0}, y1{0.0};
+    double floors{0.0}, height{0.0};
+    bool abuts_previous{false};  ///< Starts where the one before it ends (same row).
+  };
+
+  // True when the footprint keeps clear of the lanes and of the buildings placed so far.
+  bool Clear(const Footprint& footprint) const {
+    for (const Vec2 p : footprint.Samples(2.0)) {
+      if (NearLanes(p, 0.8)) return false;
+      for (const Footprint& other : buildings_) {
+        if (other.Contains(p)) return false;
+      }
+    }
+    return true;
+  }
+
+  // Buildings in gapless rows: along a straight stretch of sidewalk each one starts where the
+  // one before it ends, with the row's depth and setback, so that the end walls between
+  // neighbours are not built (seen through the gaps or hidden behind the neighbour, they were
+  // about 0.4 of a depth-rejected layer at 1600x900).
   void Buildings() {
     for (const routes::Lane& lane : network_.lanes()) {
       if (lane.type != routes::LaneType::kSidewalk || lane.internal || lane.length < 12.0) {
         continue;
       }
+      std::vector<Placed> row;
+      bool previous_placed = false;
       double s = random_.Uniform(2.0, 8.0);
       while (s < lane.length - 4.0) {
         const double frontage = random_.Uniform(9.0, 18.0);
@@ -517,65 +543,121 @@ class StaticBuilder {
         const double floors = static_cast<double>(random_.UniformInt(2, 9));
         const double setback = random_.Uniform(2.5, 6.0);
         const Pose2 at = PoseAt(lane.shape, s + 0.5 * frontage);
-        Footprint footprint{
-            {at.ToWorld({0.0, -(0.5 * lane.width + setback + 0.5 * depth)}), at.heading},
-            frontage,
-            depth};
-        s += frontage + random_.Uniform(1.0, 6.0);
-        bool clear = true;
-        for (const Vec2 p : footprint.Samples(2.0)) {
-          if (NearLanes(p, 0.8)) {
-            clear = false;
-            break;
-          }
-          for (const Footprint& other : buildings_) {
-            if (other.Contains(p)) {
-              clear = false;
-              break;
-            }
-          }
-          if (!clear) break;
+        s += frontage;
+        const bool abuts =
+            previous_placed && !row.empty() && std::abs(at.heading - row.back().row.heading) < 1e-9;
+        Placed b;
+        if (abuts) {
+          // The row goes on: its frame, depth and setback, from where the last one ends.
+          b = row.back();
+          b.x0 = row.back().x1;
+          b.x1 = b.x0 + frontage;
+        } else {
+          const double near = 0.5 * lane.width + setback;
+          b.row = {at.ToWorld({-0.5 * frontage, 0.0}), at.heading};
+          b.x0 = 0.0;
+          b.x1 = frontage;
+          b.y0 = -(near + depth);
+          b.y1 = -near;
         }
-        if (!clear) continue;
+        b.floors = floors;
+        b.height = floors * 3.2 + 0.6;
+        b.abuts_previous = abuts;
+        const Footprint footprint = FootprintOf(b);
+        // Tested a little shorter along the street, so that the neighbour it abuts is not in
+        // its way.
+        previous_placed = Clear({footprint.pose, footprint.length - 0.1, footprint.width});
+        if (!previous_placed) continue;
         buildings_.push_back(footprint);
-        // Each building its own draw range (roof cap first: a kSmall feature) and its windows
-        // another, so that a camera culls the buildings that nearer ones hide one by one.
-        MeshBuilder& mesh = building_mesh_;
-        BuildingRanges ranges;
-        ranges.first = mesh.vertices().size();
-        ranges.windows_first = window_mesh_.vertices().size();
-        const double height = floors * 3.2 + 0.6;
-        const Rgb facade = Pick(random_, {{170, 160, 145},
-                                          {150, 120, 100},
-                                          {190, 185, 175},
-                                          {120, 110, 105},
-                                          {165, 140, 110},
-                                          {140, 150, 155}});
-        mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding, Shading::kLit,
-                         Detail::kSmall);
-        mesh.Box(footprint.pose, frontage - 0.6, depth - 0.6, height, height + 0.4);
-        ranges.small = mesh.vertices().size() - ranges.first;
-        mesh.SetMaterial(facade, SemanticClass::kBuilding);
-        mesh.Box(footprint.pose, frontage, depth, 0.0, height);
-        Occluder occluder;
-        occluder.height = static_cast<float>(height);
-        const double hx = 0.5 * frontage, hy = 0.5 * depth;
-        const Vec2 local[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-        for (std::size_t k = 0; k < 4; ++k) {
-          const Vec2 w = footprint.pose.ToWorld(local[k]);
-          occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
+        row.push_back(b);
+      }
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        const bool next = i + 1 < row.size() && row[i + 1].abuts_previous;
+        Building(row[i], row[i].abuts_previous ? row[i - 1].height : 0.0,
+                 next ? row[i + 1].height : 0.0);
+        // Two neighbours together hide what is behind their joint: one occluder over both,
+        // as high as the lower one (wholly inside the two).
+        if (next) {
+          Placed both = row[i];
+          both.x1 = row[i + 1].x1;
+          AddOccluder(both, std::min(row[i].height, row[i + 1].height));
         }
-        occluders_.push_back(occluder);
-        Windows(footprint, floors);
-        ranges.count = mesh.vertices().size() - ranges.first;
-        ranges.windows_count = window_mesh_.vertices().size() - ranges.windows_first;
-        building_ranges_.push_back(ranges);
       }
     }
   }
 
-  // One window band per floor and face; some glow at night.
-  void Windows(const Footprint& footprint, double floors) {
+  static Footprint FootprintOf(const Placed& b) {
+    return {{b.row.ToWorld({0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)}), b.row.heading},
+            b.x1 - b.x0,
+            b.y1 - b.y0};
+  }
+
+  void AddOccluder(const Placed& b, double height) {
+    Occluder occluder;
+    occluder.height = static_cast<float>(height);
+    const Vec2 local[4] = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
+    for (std::size_t k = 0; k < 4; ++k) {
+      const Vec2 w = b.row.ToWorld(local[k]);
+      occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
+    }
+    occluders_.push_back(occluder);
+  }
+
+  // One building, its own draw range (roof cap first: a kSmall feature) and its windows
+  // another, so that a camera culls the buildings that nearer ones hide one by one. `before`
+  // and `after` are the heights of the neighbours it abuts at its start and end (0: none): an
+  // end wall is built only above its neighbour, and the side walls get a vertex at that height
+  // where the end wall or the neighbour's roof meets them, so that every edge is shared whole
+  // (a T-junction would let single pixels of what is behind through). The corners are computed
+  // in the row's frame, so that neighbours share them bit for bit.
+  void Building(const Placed& b, double before, double after) {
+    MeshBuilder& mesh = building_mesh_;
+    BuildingRanges ranges;
+    ranges.first = mesh.vertices().size();
+    ranges.windows_first = window_mesh_.vertices().size();
+    const double height = b.height;
+    const Footprint footprint = FootprintOf(b);
+    const Rgb facade = Pick(random_, {{170, 160, 145},
+                                      {150, 120, 100},
+                                      {190, 185, 175},
+                                      {120, 110, 105},
+                                      {165, 140, 110},
+                                      {140, 150, 155}});
+    mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding, Shading::kLit, Detail::kSmall);
+    mesh.Box(footprint.pose, footprint.length - 0.6, footprint.width - 0.6, height, height + 0.4);
+    ranges.small = mesh.vertices().size() - ranges.first;
+    mesh.SetMaterial(facade, SemanticClass::kBuilding);
+    auto at = [&](double x, double y, double z) { return P(b.row.ToWorld({x, y}), z); };
+    const Vec2 forward = b.row.Forward(), left = b.row.Left();
+    // End walls, above the neighbour.
+    if (before < height) {
+      mesh.Wall(b.row.ToWorld({b.x0, b.y1}), b.row.ToWorld({b.x0, b.y0}), -forward, before, height);
+    }
+    if (after < height) {
+      mesh.Wall(b.row.ToWorld({b.x1, b.y0}), b.row.ToWorld({b.x1, b.y1}), forward, after, height);
+    }
+    // Side walls, with a vertex where a lower neighbour's roof meets their ends.
+    for (const double y : {b.y0, b.y1}) {
+      std::vector<Point3> rim{at(b.x0, y, 0.0), at(b.x1, y, 0.0)};
+      if (after > 0.0 && after < height) rim.push_back(at(b.x1, y, after));
+      rim.push_back(at(b.x1, y, height));
+      rim.push_back(at(b.x0, y, height));
+      if (before > 0.0 && before < height) rim.push_back(at(b.x0, y, before));
+      const Vec2 normal = y > b.y0 ? left : -left;
+      mesh.Fan(rim, {normal.x, normal.y, 0.0});
+    }
+    mesh.Quad(at(b.x0, b.y0, height), at(b.x1, b.y0, height), at(b.x1, b.y1, height),
+              at(b.x0, b.y1, height));
+    AddOccluder(b, height);
+    Windows(footprint, b.floors, before, after);
+    ranges.count = mesh.vertices().size() - ranges.first;
+    ranges.windows_count = window_mesh_.vertices().size() - ranges.windows_first;
+    building_ranges_.push_back(ranges);
+  }
+
+  // One window band per floor and face; some glow at night. An end face (its start or end
+  // along the street) has panes only above the neighbour it abuts there (`before`, `after`).
+  void Windows(const Footprint& footprint, double floors, double before, double after) {
     MeshBuilder& mesh = window_mesh_;
     const Pose2& pose = footprint.pose;
     struct Face {
@@ -604,6 +686,7 @@ class StaticBuilder {
           const bool lit = random_.Uniform(0.0, 1.0) < 0.4;
           // One draw per bay as before, so that the town placed after the windows is unchanged.
           for (int other = bay + 1; other <= last; ++other) (void)random_.Uniform(0.0, 1.0);
+          if (z0 < (face.normal.x > 0.5 ? after : face.normal.x < -0.5 ? before : 0.0)) continue;
           mesh.SetMaterial(kGlass, SemanticClass::kBuilding,
                            lit ? Shading::kWindow : Shading::kLit);
           const Vec2 a = pose.ToWorld(c + face.axis * from);
@@ -1326,6 +1409,22 @@ void MeshBuilder::Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1) {
   const double n = Norm(normal);
   const Point3 nn{normal.x / n, normal.y / n, 0.0};
   EmitQuad({P(a, z0), P(b, z0), P(b, z1), P(a, z1)}, nn);
+}
+
+void MeshBuilder::Fan(const std::vector<Point3>& rim, const Point3& normal) {
+  if (rim.size() == 4) {
+    EmitQuad({rim[0], rim[1], rim[2], rim[3]}, normal);
+    return;
+  }
+  Point3 centre{0.0, 0.0, 0.0};
+  for (const Point3& p : rim) centre = {centre.x + p.x, centre.y + p.y, centre.z + p.z};
+  const double n = static_cast<double>(rim.size());
+  centre = {centre.x / n, centre.y / n, centre.z / n};
+  for (std::size_t k = 0; k < rim.size(); ++k) {
+    Emit(centre, normal);
+    Emit(rim[k], normal);
+    Emit(rim[(k + 1) % rim.size()], normal);
+  }
 }
 
 void MeshBuilder::EmitQuad(const std::array<Point3, 4>& p, const Point3& n) {

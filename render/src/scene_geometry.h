@@ -84,6 +84,9 @@ class MeshBuilder {
   void FadedTriangle(const Point3& a, Rgb a_colour, const Point3& b, const Point3& c);
   /// A flat quad facing up with a colour per corner.
   void FadedQuad(const std::array<Point3, 4>& corners, const std::array<Rgb, 4>& colours);
+  /// A flat convex polygon facing `normal` (a unit vector): four corners as two triangles, more
+  /// fanned from their centroid (a wall with vertices along its edges where others meet it).
+  void Fan(const std::vector<Point3>& rim, const Point3& normal);
   /// A flat polygon (fan from its centroid) at height z.
   void Polygon(const std::vector<Vec2>& outline, double z);
 
