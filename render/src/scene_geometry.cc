@@ -24,6 +24,7 @@ constexpr double kGroundMargin = 250.0;  // m of terrain around the network.
 constexpr double kGroundZ = -0.10;       // m, below the road so far depth cannot fight.
 constexpr double kCutMargin = 0.25;      // m, ground kept under a road's edge.
 constexpr double kMarkingZ = 0.03;       // m above the road.
+constexpr double kJunctionZ = -0.005;    // m, junction areas: under the lanes that meet there.
 constexpr double kKerbHeight = 0.15;     // m.
 constexpr double kLineWidth = 0.15;      // m, painted lines.
 constexpr double kDash = 3.0;            // m painted, then
@@ -307,6 +308,7 @@ class StaticBuilder {
 
   StaticScene Build() {
     Roads();
+    StraightRoads();
     Junctions();
     Sidewalks();
     Markings();
@@ -345,6 +347,10 @@ class StaticBuilder {
       const double half = 0.5 * lane.width;
       MeshBuilder& mesh = At(kRoads);
       if (lane.type == routes::LaneType::kDriving) {
+        // A straight lane goes with its edge's others (StraightRoads); an internal one lies
+        // inside its junction's area (Junctions), the road surface there: a ribbon of its own
+        // would only add triangles and depth-rejected pixels.
+        if (Straight(lane) || lane.internal) continue;
         mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
         mesh.Ribbon(line, half, -half, 0.0);
         CutUnder(line, half);
@@ -364,6 +370,52 @@ class StaticBuilder {
         mesh.SetMaterial(kOtherLaneAsphalt, SemanticClass::kRoad);
         mesh.Ribbon(line, half, -half, 0.0);
         CutUnder(line, half);
+      }
+    }
+  }
+
+  // A straight driving lane outside the junctions: drawn with its edge's neighbours.
+  static bool Straight(const routes::Lane& lane) {
+    return lane.type == routes::LaneType::kDriving && !lane.internal && !lane.crossing &&
+           lane.shape.size() == 2;
+  }
+
+  // The straight driving lanes of each edge: neighbours that lie exactly side by side, one
+  // ribbon across them all (one lane a ribbon gave each edge's asphalt, one colour, twice or
+  // more the triangles, and llvmpipe pays per triangle).
+  void StraightRoads() {
+    std::map<std::string, std::vector<const routes::Lane*>> edges;
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (Straight(lane)) edges[lane.edge_id].push_back(&lane);
+    }
+    MeshBuilder& mesh = At(kRoads);
+    mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
+    for (auto& [edge_id, lanes] : edges) {
+      std::sort(lanes.begin(), lanes.end(),
+                [](const routes::Lane* a, const routes::Lane* b) { return a->index < b->index; });
+      for (std::size_t first = 0; first < lanes.size();) {
+        // The rightmost lane's line, and how far left of it the group's last lane reaches.
+        const routes::Lane& base = *lanes[first];
+        const Vec2 along = base.shape[1] - base.shape[0];
+        const Vec2 left = LeftNormal(along * (1.0 / Norm(along)));
+        double reach = 0.5 * base.width;
+        std::size_t end = first + 1;
+        for (; end < lanes.size(); ++end) {
+          const routes::Lane& next = *lanes[end];
+          const double offset = reach + 0.5 * next.width;
+          const bool beside = Distance(next.shape[0], base.shape[0] + left * offset) < 1e-3 &&
+                              Distance(next.shape[1], base.shape[1] + left * offset) < 1e-3;
+          if (!beside) break;
+          reach = offset + 0.5 * next.width;
+        }
+        const std::vector<Vec2> line = Densify(base.shape);
+        mesh.Ribbon(line, reach, -0.5 * base.width, 0.0);
+        // The cut-out under it, as CutUnder takes it: symmetric about a line `centre` left.
+        const double centre = 0.5 * (reach - 0.5 * base.width);
+        std::vector<Vec2> middle = line;
+        for (Vec2& p : middle) p = p + left * centre;
+        CutUnder(middle, reach - centre);
+        first = end;
       }
     }
   }
@@ -389,9 +441,9 @@ class StaticBuilder {
     for (auto& [junction, points] : corners) {
       const std::vector<Vec2> hull = ConvexHull(points);
       if (hull.size() >= 3) {
-        mesh.Polygon(hull, -0.005);
+        mesh.Polygon(hull, kJunctionZ);
         if (auto r = InscribedRect(hull)) {
-          r->z = -0.005;
+          r->z = kJunctionZ;
           cuts_.push_back(*r);
         }
       }
