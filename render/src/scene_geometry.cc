@@ -791,9 +791,11 @@ class StaticBuilder {
 
   // The terrain, one quad per tile, except that no ground is drawn under the roads' own
   // rectangles (a whole depth-rejected layer under much of each picture's lower half).
-  // Watertight: a tile with cut-outs is a grid whose lines are the cut-outs' edges in its
-  // whole tile column (x) and row (y), and a tile beside it fans over those same points on the
-  // shared edge, so that no vertex lies on another piece's edge; the cut-outs lie under road
+  // Watertight: a tile with cut-outs is a grid whose lines are its own cut-outs' edges, and
+  // every piece on a tile's border takes the points where its neighbour's lines meet the
+  // shared edge too (fanned), so that no vertex lies on another piece's edge (lines through a
+  // whole tile column and row, as before the fifth round, cost twice the triangles); the
+  // cut-outs lie under road
   // surface, and a wall (skirt) round each from the ground up to the road stops every ray that
   // would pass under the road's edge into the hole.
   void Ground() {
@@ -818,9 +820,9 @@ class StaticBuilder {
       r = {r.x0 + kCutMargin, r.y0 + kCutMargin, r.x1 - kCutMargin, r.y1 - kCutMargin, r.z};
       if (r.x1 - r.x0 > 0.5 && r.y1 - r.y0 > 0.5) cuts.push_back(r);
     }
-    // Per tile, the cut-outs clipped to it; per column and row, their edges inside it.
+    // Per tile, the cut-outs clipped to it and their edges inside it (x and y lines).
     std::map<std::pair<long, long>, std::vector<Rect>> clipped;
-    std::map<long, std::vector<double>> xs, ys;
+    std::map<std::pair<long, long>, std::vector<double>> xs, ys;
     for (const Rect& r : cuts) {
       const long i0 = std::max(0L, static_cast<long>(std::floor((r.x0 - x0) / kTileSize)));
       const long i1 = std::min(columns - 1, static_cast<long>(std::floor((r.x1 - x0) / kTileSize)));
@@ -837,10 +839,10 @@ class StaticBuilder {
           if (c.x1 - c.x0 < 1e-6 || c.y1 - c.y0 < 1e-6) continue;
           clipped[{i, j}].push_back(c);
           for (const double x : {c.x0, c.x1}) {
-            if (x > tx0 && x < tx0 + kTileSize) xs[i].push_back(x);
+            if (x > tx0 && x < tx0 + kTileSize) xs[{i, j}].push_back(x);
           }
           for (const double y : {c.y0, c.y1}) {
-            if (y > ty0 && y < ty0 + kTileSize) ys[j].push_back(y);
+            if (y > ty0 && y < ty0 + kTileSize) ys[{i, j}].push_back(y);
           }
         }
       }
@@ -852,8 +854,9 @@ class StaticBuilder {
       }
     }
     auto cut = [&](long i, long j) { return clipped.count({i, j}) > 0; };
-    auto lines_of = [](const std::map<long, std::vector<double>>& m, long k) {
-      const auto it = m.find(k);
+    auto lines_of = [](const std::map<std::pair<long, long>, std::vector<double>>& m, long i,
+                       long j) {
+      const auto it = m.find({i, j});
       return it == m.end() ? std::vector<double>{} : it->second;
     };
     MeshBuilder& mesh = At(kGround);
@@ -865,59 +868,67 @@ class StaticBuilder {
         const double tx1 = tx0 + kTileSize, ty1 = ty0 + kTileSize;
         ground_.Add(static_cast<float>(tx0), static_cast<float>(ty0), static_cast<float>(kGroundZ));
         ground_.Add(static_cast<float>(tx1), static_cast<float>(ty1), static_cast<float>(kGroundZ));
-        std::vector<double> gx = lines_of(xs, i), gy = lines_of(ys, j);
-        if (cut(i, j)) {
-          gx.insert(gx.begin(), tx0);
-          gx.push_back(tx1);
-          gy.insert(gy.begin(), ty0);
-          gy.push_back(ty1);
-          const std::vector<Rect>& holes = clipped[{i, j}];
-          for (std::size_t a = 0; a + 1 < gx.size(); ++a) {
-            for (std::size_t b = 0; b + 1 < gy.size(); ++b) {
-              const double cx = 0.5 * (gx[a] + gx[a + 1]), cy = 0.5 * (gy[b] + gy[b + 1]);
-              const bool hole = std::any_of(holes.begin(), holes.end(), [&](const Rect& h) {
-                return cx > h.x0 && cx < h.x1 && cy > h.y0 && cy < h.y1;
-              });
-              if (hole) continue;
-              mesh.Quad({gx[a], gy[b], kGroundZ}, {gx[a + 1], gy[b], kGroundZ},
-                        {gx[a + 1], gy[b + 1], kGroundZ}, {gx[a], gy[b + 1], kGroundZ});
+        // Where the neighbours' lines meet this tile's edges: below, right, above, left.
+        const std::vector<double> below = lines_of(xs, i, j - 1), right = lines_of(ys, i + 1, j),
+                                  above = lines_of(xs, i, j + 1), left = lines_of(ys, i - 1, j);
+        // A piece of ground from (ax, ay) to (bx, by): a quad, or fanned through the points of
+        // `below` ... `left` that lie inside those of its sides that are on the tile's border.
+        auto piece = [&](double ax, double ay, double bx, double by) {
+          std::vector<Point3> rim;
+          auto side = [&](Point3 from, bool border, const std::vector<double>& at, bool x,
+                          bool down) {
+            rim.push_back(from);
+            if (!border) return;
+            const double lo = x ? std::min(ax, bx) : std::min(ay, by);
+            const double hi = x ? std::max(ax, bx) : std::max(ay, by);
+            const std::size_t first = rim.size();
+            for (const double v : at) {
+              if (v <= lo || v >= hi) continue;
+              rim.push_back(x ? Point3{v, from.y, kGroundZ} : Point3{from.x, v, kGroundZ});
             }
+            if (down) std::reverse(rim.begin() + static_cast<std::ptrdiff_t>(first), rim.end());
+          };
+          side({ax, ay, kGroundZ}, ay == ty0, below, true, false);
+          side({bx, ay, kGroundZ}, bx == tx1, right, false, false);
+          side({bx, by, kGroundZ}, by == ty1, above, true, true);
+          side({ax, by, kGroundZ}, ax == tx0, left, false, true);
+          if (rim.size() == 4) {
+            mesh.Quad(rim[0], rim[1], rim[2], rim[3]);
+            return;
           }
-          // Skirts: each hole's walls face out of it, from the ground up to the road (not
-          // where it goes on into the next tile).
-          for (const Rect& h : holes) {
-            const Vec2 c[4] = {{h.x0, h.y0}, {h.x1, h.y0}, {h.x1, h.y1}, {h.x0, h.y1}};
-            const Vec2 n[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
-            for (std::size_t k = 0; k < 4; ++k) {
-              if (h.own[k]) mesh.Wall(c[k], c[(k + 1) % 4], n[k], kGroundZ, h.z);
-            }
-          }
-          continue;
-        }
-        // An uncut tile: one quad, or a fan through the grid points of its cut neighbours.
-        std::vector<Point3> rim;
-        auto edge = [&](Vec2 from, Vec2 to, bool split, const std::vector<double>& at, bool x) {
-          rim.push_back({from.x, from.y, kGroundZ});
-          if (!split) return;
-          std::vector<double> points = at;
-          if ((x ? to.x < from.x : to.y < from.y)) std::reverse(points.begin(), points.end());
-          for (const double v : points) {
-            rim.push_back(x ? Point3{v, from.y, kGroundZ} : Point3{from.x, v, kGroundZ});
+          const Point3 centre{0.5 * (ax + bx), 0.5 * (ay + by), kGroundZ};
+          for (std::size_t k = 0; k < rim.size(); ++k) {
+            mesh.Triangle(centre, rim[k], rim[(k + 1) % rim.size()]);
           }
         };
-        const bool below = cut(i, j - 1), right = cut(i + 1, j), above = cut(i, j + 1),
-                   left = cut(i - 1, j);
-        edge({tx0, ty0}, {tx1, ty0}, below, gx, true);
-        edge({tx1, ty0}, {tx1, ty1}, right, gy, false);
-        edge({tx1, ty1}, {tx0, ty1}, above, gx, true);
-        edge({tx0, ty1}, {tx0, ty0}, left, gy, false);
-        if (rim.size() == 4) {
-          mesh.Quad(rim[0], rim[1], rim[2], rim[3]);
+        if (!cut(i, j)) {
+          // An uncut tile: one quad, or a fan through the lines of its cut neighbours.
+          piece(tx0, ty0, tx1, ty1);
           continue;
         }
-        const Point3 centre{0.5 * (tx0 + tx1), 0.5 * (ty0 + ty1), kGroundZ};
-        for (std::size_t k = 0; k < rim.size(); ++k) {
-          mesh.Triangle(centre, rim[k], rim[(k + 1) % rim.size()]);
+        std::vector<double> gx = lines_of(xs, i, j), gy = lines_of(ys, i, j);
+        gx.insert(gx.begin(), tx0);
+        gx.push_back(tx1);
+        gy.insert(gy.begin(), ty0);
+        gy.push_back(ty1);
+        const std::vector<Rect>& holes = clipped[{i, j}];
+        for (std::size_t a = 0; a + 1 < gx.size(); ++a) {
+          for (std::size_t b = 0; b + 1 < gy.size(); ++b) {
+            const double cx = 0.5 * (gx[a] + gx[a + 1]), cy = 0.5 * (gy[b] + gy[b + 1]);
+            const bool hole = std::any_of(holes.begin(), holes.end(), [&](const Rect& h) {
+              return cx > h.x0 && cx < h.x1 && cy > h.y0 && cy < h.y1;
+            });
+            if (!hole) piece(gx[a], gy[b], gx[a + 1], gy[b + 1]);
+          }
+        }
+        // Skirts: each hole's walls face out of it, from the ground up to the road (not where
+        // it goes on into the next tile).
+        for (const Rect& h : holes) {
+          const Vec2 c[4] = {{h.x0, h.y0}, {h.x1, h.y0}, {h.x1, h.y1}, {h.x0, h.y1}};
+          const Vec2 n[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+          for (std::size_t k = 0; k < 4; ++k) {
+            if (h.own[k]) mesh.Wall(c[k], c[(k + 1) % 4], n[k], kGroundZ, h.z);
+          }
         }
       }
     }
