@@ -22,6 +22,7 @@ constexpr double kTileSize = 20.0;       // m, the static scene's culling unit.
 constexpr double kMaxSegment = 16.0;     // m, long edges are split (culling, per-vertex fog).
 constexpr double kGroundMargin = 250.0;  // m of terrain around the network.
 constexpr double kGroundZ = -0.10;       // m, below the road so far depth cannot fight.
+constexpr long kGroundBlock = 4;         // tiles a side: plain grass far from roads, one piece.
 constexpr double kCutMargin = 0.25;      // m, ground kept under a road's edge.
 constexpr double kMarkingZ = 0.03;       // m above the road.
 constexpr double kJunctionZ = -0.005;    // m, junction areas: under the lanes that meet there.
@@ -861,6 +862,60 @@ class StaticBuilder {
     };
     MeshBuilder& mesh = At(kGround);
     mesh.SetMaterial(kGrass, SemanticClass::kTerrain);
+    // Away from the roads, kGroundBlock x kGroundBlock tiles without cut-outs are one piece:
+    // along a side whose neighbour is not such a block too, with every tile's corner and the
+    // points where the neighbours' lines meet it, so that the pieces there meet it vertex to
+    // vertex. Far off, a tile's quad covers a few pixels but costs a triangle's set-up (half
+    // the ground's triangles lay beyond 150 m).
+    auto plain_block = [&](long bi, long bj) {
+      if (bi < 0 || bj < 0 || (bi + 1) * kGroundBlock > columns || (bj + 1) * kGroundBlock > rows) {
+        return false;
+      }
+      for (long i = bi * kGroundBlock; i < (bi + 1) * kGroundBlock; ++i) {
+        for (long j = bj * kGroundBlock; j < (bj + 1) * kGroundBlock; ++j) {
+          if (cut(i, j)) return false;
+        }
+      }
+      return true;
+    };
+    for (long bi = 0; bi * kGroundBlock < columns; ++bi) {
+      for (long bj = 0; bj * kGroundBlock < rows; ++bj) {
+        if (!plain_block(bi, bj)) continue;
+        const double size = kGroundBlock * kTileSize;
+        const double bx0 = x0 + static_cast<double>(bi) * size;
+        const double by0 = y0 + static_cast<double>(bj) * size;
+        std::vector<Point3> rim;
+        // From corner (cx, cy) along (dx, dy); the tiles outside it along that side start at
+        // (i, j) and go on by (di, dj).
+        auto side = [&](double cx, double cy, double dx, double dy, long i, long j, long di,
+                        long dj, bool block) {
+          for (long k = 0; k < (block ? 1 : kGroundBlock); ++k) {
+            const double t = static_cast<double>(k) * kTileSize;
+            rim.push_back({cx + dx * t, cy + dy * t, kGroundZ});
+            if (block) continue;
+            // The neighbour's lines across this edge, in the side's direction.
+            std::vector<double> at = lines_of(dx != 0.0 ? xs : ys, i + k * di, j + k * dj);
+            if (dx < 0.0 || dy < 0.0) std::reverse(at.begin(), at.end());
+            for (const double v : at) {
+              rim.push_back(dx != 0.0 ? Point3{v, cy, kGroundZ} : Point3{cx, v, kGroundZ});
+            }
+          }
+        };
+        const long i0 = bi * kGroundBlock, j0 = bj * kGroundBlock, n = kGroundBlock;
+        side(bx0, by0, 1.0, 0.0, i0, j0 - 1, 1, 0, plain_block(bi, bj - 1));
+        side(bx0 + size, by0, 0.0, 1.0, i0 + n, j0, 0, 1, plain_block(bi + 1, bj));
+        side(bx0 + size, by0 + size, -1.0, 0.0, i0 + n - 1, j0 + n, -1, 0, plain_block(bi, bj + 1));
+        side(bx0, by0 + size, 0.0, -1.0, i0 - 1, j0 + n - 1, 0, -1, plain_block(bi - 1, bj));
+        if (rim.size() == 4) {
+          mesh.Quad(rim[0], rim[1], rim[2], rim[3]);
+          continue;
+        }
+        const Point3 centre{bx0 + 0.5 * size, by0 + 0.5 * size, kGroundZ};
+        for (std::size_t k = 0; k < rim.size(); ++k) {
+          mesh.Triangle(centre, rim[k], rim[(k + 1) % rim.size()]);
+        }
+      }
+    }
     for (long i = 0; i < columns; ++i) {
       for (long j = 0; j < rows; ++j) {
         const double tx0 = x0 + static_cast<double>(i) * kTileSize;
@@ -868,6 +923,7 @@ class StaticBuilder {
         const double tx1 = tx0 + kTileSize, ty1 = ty0 + kTileSize;
         ground_.Add(static_cast<float>(tx0), static_cast<float>(ty0), static_cast<float>(kGroundZ));
         ground_.Add(static_cast<float>(tx1), static_cast<float>(ty1), static_cast<float>(kGroundZ));
+        if (plain_block(i / kGroundBlock, j / kGroundBlock)) continue;
         // Where the neighbours' lines meet this tile's edges: below, right, above, left.
         const std::vector<double> below = lines_of(xs, i, j - 1), right = lines_of(ys, i + 1, j),
                                   above = lines_of(xs, i, j + 1), left = lines_of(ys, i - 1, j);
