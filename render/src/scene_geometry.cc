@@ -766,7 +766,7 @@ class StaticBuilder {
           const double height = random_.Uniform(4.5, 7.0);
           const double crown = random_.Uniform(2.2, 3.2);
           mesh.SetMaterial({85, 65, 45}, SemanticClass::kVegetation, Shading::kLit, Detail::kSmall);
-          mesh.Box(trunk, 0.3, 0.3, kKerbHeight, height - crown + 0.3);
+          mesh.Box(trunk, 0.3, 0.3, kKerbHeight, height - crown + 0.3, false);  // top in crown
           const Rgb leaves = Pick(random_, {{60, 100, 45}, {75, 115, 50}, {55, 90, 50}});
           mesh.SetMaterial(leaves, SemanticClass::kVegetation);
           const Pose2 top{trunk.position, at.heading + random_.Uniform(0.0, 1.5)};
@@ -1133,15 +1133,7 @@ void Lamp(MeshBuilder& mesh, const Pose2& frame, double x, double cy, double wid
 // the frame, without its top face, which lies inside the body above it.
 void Wheel(MeshBuilder& mesh, const Pose2& frame, double cx, double cy, double diameter,
            double width) {
-  const Pose2 at{frame.ToWorld({cx, cy}), frame.heading};
-  const Vec2 f = at.Forward() * (0.5 * diameter);
-  const Vec2 l = at.Left() * (0.5 * width);
-  const Vec2 c = at.position;
-  const Vec2 fl = c + f + l, fr = c + f - l, bl = c - f + l, br = c - f - l;
-  mesh.Wall(fr, fl, f, 0.0, diameter);
-  mesh.Wall(bl, br, -f, 0.0, diameter);
-  mesh.Wall(fl, bl, l, 0.0, diameter);
-  mesh.Wall(br, fr, -l, 0.0, diameter);
+  mesh.LocalBox(frame, cx, cy, diameter, width, 0.0, diameter, false);
 }
 
 // Beacons on the roof of an emergency vehicle with its lights on: red and blue, swapping
@@ -1241,7 +1233,8 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint
 void Person(MeshBuilder& mesh, const Pose2& pose, ActorId id, SemanticClass cls, double base) {
   mesh.SetMaterial(ClothesColour(id, 1), cls);
   if (base == 0.0) {
-    for (const double fy : {0.1, -0.1}) mesh.LocalBox(pose, 0.0, fy, 0.18, 0.15, 0.0, 0.86);
+    // Legs, their tops under the torso.
+    for (const double fy : {0.1, -0.1}) mesh.LocalBox(pose, 0.0, fy, 0.18, 0.15, 0.0, 0.86, false);
   } else {
     for (const double fy : {0.13, -0.13}) {
       mesh.LocalBox(pose, 0.1, fy, 0.16, 0.12, base - 0.45, base + 0.05);
@@ -1397,7 +1390,7 @@ void TrafficLight(MeshBuilder& mesh, const StopLine& line, SignalState state) {
   const Vec2 base = line.right + right * 1.0;
   const Pose2 pole{base, line.lane_heading};
   mesh.SetMaterial(kPoleGrey, SemanticClass::kPole);
-  mesh.Box(pole, 0.16, 0.16, 0.0, 3.0);
+  mesh.Box(pole, 0.16, 0.16, 0.0, 3.0, false);  // its top inside the housing
   mesh.SetMaterial(kHousing, SemanticClass::kTrafficLight);
   mesh.Box(pole, 0.32, 0.4, 3.0, 4.15);
   struct Lamp {
@@ -1520,8 +1513,8 @@ void MeshBuilder::FadedQuad(const std::array<Point3, 4>& p, const std::array<Rgb
 }
 
 void MeshBuilder::LocalBox(const Pose2& frame, double cx, double cy, double length, double width,
-                           double z0, double z1) {
-  Box({frame.ToWorld({cx, cy}), frame.heading}, length, width, z0, z1);
+                           double z0, double z1, bool top) {
+  Box({frame.ToWorld({cx, cy}), frame.heading}, length, width, z0, z1, top);
 }
 
 void MeshBuilder::Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1) {
@@ -1555,7 +1548,8 @@ void MeshBuilder::EmitQuad(const std::array<Point3, 4>& p, const Point3& n) {
   Emit(p[3], n);
 }
 
-void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0, double z1) {
+void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0, double z1,
+                      bool top) {
   const Vec2 f = pose.Forward() * (0.5 * length);
   const Vec2 l = pose.Left() * (0.5 * width);
   const Vec2 c = pose.position;
@@ -1564,7 +1558,7 @@ void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0,
   Wall(bl, br, -f, z0, z1);
   Wall(fl, bl, l, z0, z1);
   Wall(br, fr, -l, z0, z1);
-  EmitQuad({P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)}, {0.0, 0.0, 1.0});
+  if (top) EmitQuad({P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)}, {0.0, 0.0, 1.0});
 }
 
 void MeshBuilder::Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset,

@@ -68,13 +68,14 @@ class MeshBuilder {
   void Triangle(const Point3& a, const Point3& b, const Point3& c);
   /// a, b, c, d in order around the quad.
   void Quad(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
-  /// An oriented box on `pose` (footprint centre, heading), from z0 to z1, no bottom face.
-  void Box(const Pose2& pose, double length, double width, double z0, double z1);
+  /// An oriented box on `pose` (footprint centre, heading), from z0 to z1, no bottom face, and
+  /// no top face unless `top` (leave it out where it lies inside what stands on it).
+  void Box(const Pose2& pose, double length, double width, double z0, double z1, bool top = true);
   /// A vertical wall from a to b, z0 to z1, facing `normal` (horizontal).
   void Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1);
   /// A box given in `frame`'s local coordinates (x forward, y left) centred at (cx, cy).
   void LocalBox(const Pose2& frame, double cx, double cy, double length, double width, double z0,
-                double z1);
+                double z1, bool top = true);
   /// A flat strip along `line` at height z, from `left` metres left of it to `right` metres
   /// right of it (signed offsets: left of the line positive).
   void Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset, double z);
