@@ -775,13 +775,15 @@ class StaticBuilder {
           mesh.Box({trunk.position, top.heading + 0.785}, 0.7 * crown, 0.7 * crown, height,
                    height + 0.6);
         } else {
-          // A street lamp at the kerb, its arm over the road.
+          // A street lamp at the kerb, its arm over the road. Pole, arm and head are all
+          // about kThinSize across: a thin feature for the levels of detail.
           MeshBuilder& lamp = At(kDetail);
           const Pose2 pole{at.ToWorld({0.0, half - 0.35}), at.heading};
-          lamp.SetMaterial(kPoleGrey, SemanticClass::kPole);
+          lamp.SetMaterial(kPoleGrey, SemanticClass::kPole, Shading::kLit, Detail::kThin);
           lamp.Box(pole, 0.16, 0.16, kKerbHeight, 6.6);
           lamp.LocalBox(pole, 0.0, 0.8, 0.1, 1.6, 6.45, 6.55);
-          lamp.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow);
+          lamp.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow,
+                           Detail::kThin);
           lamp.LocalBox(pole, 0.0, 1.45, 0.3, 0.6, 6.3, 6.45);
           // Its pool of light, just above the sidewalk so that the kerb does not cut it.
           LightPool(At(kLight), pole.ToWorld({0.0, 1.45}), 8.0, {72, 56, 34}, kKerbHeight + 0.02);
@@ -1054,9 +1056,18 @@ class StaticBuilder {
     }
     for (const auto& [key, vertices] : buckets) {
       if (key.layer != kDetail) continue;
+      // Thin features (the lamps) first, as in the other tiles.
       DrawRange tile{scene.vertices.size(), vertices.size(), {}};
-      for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
-      scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
+      for (const bool thin : {true, false}) {
+        for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
+          if ((vertices[i].detail == Detail::kThin) != thin) continue;
+          for (std::size_t k = i; k < i + 3; ++k) {
+            tile.bounds.Add(vertices[k].x, vertices[k].y, vertices[k].z);
+            scene.vertices.push_back(vertices[k]);
+          }
+          if (thin) tile.thin += 3;
+        }
+      }
       scene.detail_tiles.push_back(tile);
     }
     const std::vector<Vertex>& walls = building_mesh_.vertices();
