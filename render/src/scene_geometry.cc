@@ -1252,10 +1252,10 @@ void Person(MeshBuilder& mesh, const Pose2& pose, ActorId id, SemanticClass cls,
     }
   }
   const double hip = base == 0.0 ? 0.86 : base;
+  // Torso and arms, one colour, as one box: the arms hung 1 cm off the torso, a gap no camera
+  // resolves, and cost two boxes of small triangles.
   mesh.SetMaterial(ClothesColour(id, 2), cls);
-  mesh.LocalBox(pose, 0.0, 0.0, 0.24, 0.42, hip, hip + 0.6);
-  for (const double fy : {0.27, -0.27})
-    mesh.LocalBox(pose, 0.0, fy, 0.12, 0.1, hip - 0.05, hip + 0.55);
+  mesh.LocalBox(pose, 0.0, 0.0, 0.24, 0.64, hip, hip + 0.6);
   static constexpr Rgb kSkin[] = {{225, 185, 150}, {170, 120, 85}, {110, 75, 50}};
   mesh.SetMaterial(kSkin[MixSeed(3, id.value) % std::size(kSkin)], cls);
   mesh.LocalBox(pose, 0.0, 0.0, 0.2, 0.18, hip + 0.64, hip + 0.9);
