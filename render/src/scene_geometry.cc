@@ -22,8 +22,10 @@ constexpr double kTileSize = 20.0;       // m, the static scene's culling unit.
 constexpr double kMaxSegment = 16.0;     // m, long edges are split (culling, per-vertex fog).
 constexpr double kGroundMargin = 250.0;  // m of terrain around the network.
 constexpr double kGroundZ = -0.10;       // m, below the road so far depth cannot fight.
+constexpr long kGroundBlock = 4;         // tiles a side: plain grass far from roads, one piece.
 constexpr double kCutMargin = 0.25;      // m, ground kept under a road's edge.
 constexpr double kMarkingZ = 0.03;       // m above the road.
+constexpr double kJunctionZ = -0.005;    // m, junction areas: under the lanes that meet there.
 constexpr double kKerbHeight = 0.15;     // m.
 constexpr double kLineWidth = 0.15;      // m, painted lines.
 constexpr double kDash = 3.0;            // m painted, then
@@ -307,6 +309,7 @@ class StaticBuilder {
 
   StaticScene Build() {
     Roads();
+    StraightRoads();
     Junctions();
     Sidewalks();
     Markings();
@@ -345,6 +348,10 @@ class StaticBuilder {
       const double half = 0.5 * lane.width;
       MeshBuilder& mesh = At(kRoads);
       if (lane.type == routes::LaneType::kDriving) {
+        // A straight lane goes with its edge's others (StraightRoads); an internal one lies
+        // inside its junction's area (Junctions), the road surface there: a ribbon of its own
+        // would only add triangles and depth-rejected pixels.
+        if (Straight(lane) || lane.internal) continue;
         mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
         mesh.Ribbon(line, half, -half, 0.0);
         CutUnder(line, half);
@@ -364,6 +371,52 @@ class StaticBuilder {
         mesh.SetMaterial(kOtherLaneAsphalt, SemanticClass::kRoad);
         mesh.Ribbon(line, half, -half, 0.0);
         CutUnder(line, half);
+      }
+    }
+  }
+
+  // A straight driving lane outside the junctions: drawn with its edge's neighbours.
+  static bool Straight(const routes::Lane& lane) {
+    return lane.type == routes::LaneType::kDriving && !lane.internal && !lane.crossing &&
+           lane.shape.size() == 2;
+  }
+
+  // The straight driving lanes of each edge: neighbours that lie exactly side by side, one
+  // ribbon across them all (one lane a ribbon gave each edge's asphalt, one colour, twice or
+  // more the triangles, and llvmpipe pays per triangle).
+  void StraightRoads() {
+    std::map<std::string, std::vector<const routes::Lane*>> edges;
+    for (const routes::Lane& lane : network_.lanes()) {
+      if (Straight(lane)) edges[lane.edge_id].push_back(&lane);
+    }
+    MeshBuilder& mesh = At(kRoads);
+    mesh.SetMaterial(kAsphalt, SemanticClass::kRoad);
+    for (auto& [edge_id, lanes] : edges) {
+      std::sort(lanes.begin(), lanes.end(),
+                [](const routes::Lane* a, const routes::Lane* b) { return a->index < b->index; });
+      for (std::size_t first = 0; first < lanes.size();) {
+        // The rightmost lane's line, and how far left of it the group's last lane reaches.
+        const routes::Lane& base = *lanes[first];
+        const Vec2 along = base.shape[1] - base.shape[0];
+        const Vec2 left = LeftNormal(along * (1.0 / Norm(along)));
+        double reach = 0.5 * base.width;
+        std::size_t end = first + 1;
+        for (; end < lanes.size(); ++end) {
+          const routes::Lane& next = *lanes[end];
+          const double offset = reach + 0.5 * next.width;
+          const bool beside = Distance(next.shape[0], base.shape[0] + left * offset) < 1e-3 &&
+                              Distance(next.shape[1], base.shape[1] + left * offset) < 1e-3;
+          if (!beside) break;
+          reach = offset + 0.5 * next.width;
+        }
+        const std::vector<Vec2> line = Densify(base.shape);
+        mesh.Ribbon(line, reach, -0.5 * base.width, 0.0);
+        // The cut-out under it, as CutUnder takes it: symmetric about a line `centre` left.
+        const double centre = 0.5 * (reach - 0.5 * base.width);
+        std::vector<Vec2> middle = line;
+        for (Vec2& p : middle) p = p + left * centre;
+        CutUnder(middle, reach - centre);
+        first = end;
       }
     }
   }
@@ -389,9 +442,9 @@ class StaticBuilder {
     for (auto& [junction, points] : corners) {
       const std::vector<Vec2> hull = ConvexHull(points);
       if (hull.size() >= 3) {
-        mesh.Polygon(hull, -0.005);
+        mesh.Polygon(hull, kJunctionZ);
         if (auto r = InscribedRect(hull)) {
-          r->z = -0.005;
+          r->z = kJunctionZ;
           cuts_.push_back(*r);
         }
       }
@@ -505,11 +558,37 @@ class StaticBuilder {
     return false;
   }
 
+  // A building in a row along a sidewalk, in the row's frame (x along the street from the
+  // row's start, y to its left: the building lies at negative y).
+  struct Placed {
+    Pose2 row;
+    double x0{0.0}, x1{0.0}, y0{0.0}, y1{0.0};
+    double floors{0.0}, height{0.0};
+    bool abuts_previous{false};  ///< Starts where the one before it ends (same row).
+  };
+
+  // True when the footprint keeps clear of the lanes and of the buildings placed so far.
+  bool Clear(const Footprint& footprint) const {
+    for (const Vec2 p : footprint.Samples(2.0)) {
+      if (NearLanes(p, 0.8)) return false;
+      for (const Footprint& other : buildings_) {
+        if (other.Contains(p)) return false;
+      }
+    }
+    return true;
+  }
+
+  // Buildings in gapless rows: along a straight stretch of sidewalk each one starts where the
+  // one before it ends, with the row's depth and setback, so that the end walls between
+  // neighbours are not built (seen through the gaps or hidden behind the neighbour, they were
+  // about 0.4 of a depth-rejected layer at 1600x900).
   void Buildings() {
     for (const routes::Lane& lane : network_.lanes()) {
       if (lane.type != routes::LaneType::kSidewalk || lane.internal || lane.length < 12.0) {
         continue;
       }
+      std::vector<Placed> row;
+      bool previous_placed = false;
       double s = random_.Uniform(2.0, 8.0);
       while (s < lane.length - 4.0) {
         const double frontage = random_.Uniform(9.0, 18.0);
@@ -517,65 +596,121 @@ class StaticBuilder {
         const double floors = static_cast<double>(random_.UniformInt(2, 9));
         const double setback = random_.Uniform(2.5, 6.0);
         const Pose2 at = PoseAt(lane.shape, s + 0.5 * frontage);
-        Footprint footprint{
-            {at.ToWorld({0.0, -(0.5 * lane.width + setback + 0.5 * depth)}), at.heading},
-            frontage,
-            depth};
-        s += frontage + random_.Uniform(1.0, 6.0);
-        bool clear = true;
-        for (const Vec2 p : footprint.Samples(2.0)) {
-          if (NearLanes(p, 0.8)) {
-            clear = false;
-            break;
-          }
-          for (const Footprint& other : buildings_) {
-            if (other.Contains(p)) {
-              clear = false;
-              break;
-            }
-          }
-          if (!clear) break;
+        s += frontage;
+        const bool abuts =
+            previous_placed && !row.empty() && std::abs(at.heading - row.back().row.heading) < 1e-9;
+        Placed b;
+        if (abuts) {
+          // The row goes on: its frame, depth and setback, from where the last one ends.
+          b = row.back();
+          b.x0 = row.back().x1;
+          b.x1 = b.x0 + frontage;
+        } else {
+          const double near = 0.5 * lane.width + setback;
+          b.row = {at.ToWorld({-0.5 * frontage, 0.0}), at.heading};
+          b.x0 = 0.0;
+          b.x1 = frontage;
+          b.y0 = -(near + depth);
+          b.y1 = -near;
         }
-        if (!clear) continue;
+        b.floors = floors;
+        b.height = floors * 3.2 + 0.6;
+        b.abuts_previous = abuts;
+        const Footprint footprint = FootprintOf(b);
+        // Tested a little shorter along the street, so that the neighbour it abuts is not in
+        // its way.
+        previous_placed = Clear({footprint.pose, footprint.length - 0.1, footprint.width});
+        if (!previous_placed) continue;
         buildings_.push_back(footprint);
-        // Each building its own draw range (roof cap first: a kSmall feature) and its windows
-        // another, so that a camera culls the buildings that nearer ones hide one by one.
-        MeshBuilder& mesh = building_mesh_;
-        BuildingRanges ranges;
-        ranges.first = mesh.vertices().size();
-        ranges.windows_first = window_mesh_.vertices().size();
-        const double height = floors * 3.2 + 0.6;
-        const Rgb facade = Pick(random_, {{170, 160, 145},
-                                          {150, 120, 100},
-                                          {190, 185, 175},
-                                          {120, 110, 105},
-                                          {165, 140, 110},
-                                          {140, 150, 155}});
-        mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding, Shading::kLit,
-                         Detail::kSmall);
-        mesh.Box(footprint.pose, frontage - 0.6, depth - 0.6, height, height + 0.4);
-        ranges.small = mesh.vertices().size() - ranges.first;
-        mesh.SetMaterial(facade, SemanticClass::kBuilding);
-        mesh.Box(footprint.pose, frontage, depth, 0.0, height);
-        Occluder occluder;
-        occluder.height = static_cast<float>(height);
-        const double hx = 0.5 * frontage, hy = 0.5 * depth;
-        const Vec2 local[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-        for (std::size_t k = 0; k < 4; ++k) {
-          const Vec2 w = footprint.pose.ToWorld(local[k]);
-          occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
+        row.push_back(b);
+      }
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        const bool next = i + 1 < row.size() && row[i + 1].abuts_previous;
+        Building(row[i], row[i].abuts_previous ? row[i - 1].height : 0.0,
+                 next ? row[i + 1].height : 0.0);
+        // Two neighbours together hide what is behind their joint: one occluder over both,
+        // as high as the lower one (wholly inside the two).
+        if (next) {
+          Placed both = row[i];
+          both.x1 = row[i + 1].x1;
+          AddOccluder(both, std::min(row[i].height, row[i + 1].height));
         }
-        occluders_.push_back(occluder);
-        Windows(footprint, floors);
-        ranges.count = mesh.vertices().size() - ranges.first;
-        ranges.windows_count = window_mesh_.vertices().size() - ranges.windows_first;
-        building_ranges_.push_back(ranges);
       }
     }
   }
 
-  // One window band per floor and face; some glow at night.
-  void Windows(const Footprint& footprint, double floors) {
+  static Footprint FootprintOf(const Placed& b) {
+    return {{b.row.ToWorld({0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)}), b.row.heading},
+            b.x1 - b.x0,
+            b.y1 - b.y0};
+  }
+
+  void AddOccluder(const Placed& b, double height) {
+    Occluder occluder;
+    occluder.height = static_cast<float>(height);
+    const Vec2 local[4] = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
+    for (std::size_t k = 0; k < 4; ++k) {
+      const Vec2 w = b.row.ToWorld(local[k]);
+      occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
+    }
+    occluders_.push_back(occluder);
+  }
+
+  // One building, its own draw range (roof cap first: a kSmall feature) and its windows
+  // another, so that a camera culls the buildings that nearer ones hide one by one. `before`
+  // and `after` are the heights of the neighbours it abuts at its start and end (0: none): an
+  // end wall is built only above its neighbour, and the side walls get a vertex at that height
+  // where the end wall or the neighbour's roof meets them, so that every edge is shared whole
+  // (a T-junction would let single pixels of what is behind through). The corners are computed
+  // in the row's frame, so that neighbours share them bit for bit.
+  void Building(const Placed& b, double before, double after) {
+    MeshBuilder& mesh = building_mesh_;
+    BuildingRanges ranges;
+    ranges.first = mesh.vertices().size();
+    ranges.windows_first = window_mesh_.vertices().size();
+    const double height = b.height;
+    const Footprint footprint = FootprintOf(b);
+    const Rgb facade = Pick(random_, {{170, 160, 145},
+                                      {150, 120, 100},
+                                      {190, 185, 175},
+                                      {120, 110, 105},
+                                      {165, 140, 110},
+                                      {140, 150, 155}});
+    mesh.SetMaterial(Scaled(facade, 0.7), SemanticClass::kBuilding, Shading::kLit, Detail::kSmall);
+    mesh.Box(footprint.pose, footprint.length - 0.6, footprint.width - 0.6, height, height + 0.4);
+    ranges.small = mesh.vertices().size() - ranges.first;
+    mesh.SetMaterial(facade, SemanticClass::kBuilding);
+    auto at = [&](double x, double y, double z) { return P(b.row.ToWorld({x, y}), z); };
+    const Vec2 forward = b.row.Forward(), left = b.row.Left();
+    // End walls, above the neighbour.
+    if (before < height) {
+      mesh.Wall(b.row.ToWorld({b.x0, b.y1}), b.row.ToWorld({b.x0, b.y0}), -forward, before, height);
+    }
+    if (after < height) {
+      mesh.Wall(b.row.ToWorld({b.x1, b.y0}), b.row.ToWorld({b.x1, b.y1}), forward, after, height);
+    }
+    // Side walls, with a vertex where a lower neighbour's roof meets their ends.
+    for (const double y : {b.y0, b.y1}) {
+      std::vector<Point3> rim{at(b.x0, y, 0.0), at(b.x1, y, 0.0)};
+      if (after > 0.0 && after < height) rim.push_back(at(b.x1, y, after));
+      rim.push_back(at(b.x1, y, height));
+      rim.push_back(at(b.x0, y, height));
+      if (before > 0.0 && before < height) rim.push_back(at(b.x0, y, before));
+      const Vec2 normal = y > b.y0 ? left : -left;
+      mesh.Fan(rim, {normal.x, normal.y, 0.0});
+    }
+    mesh.Quad(at(b.x0, b.y0, height), at(b.x1, b.y0, height), at(b.x1, b.y1, height),
+              at(b.x0, b.y1, height));
+    AddOccluder(b, height);
+    Windows(footprint, b.floors, before, after);
+    ranges.count = mesh.vertices().size() - ranges.first;
+    ranges.windows_count = window_mesh_.vertices().size() - ranges.windows_first;
+    building_ranges_.push_back(ranges);
+  }
+
+  // One window band per floor and face; some glow at night. An end face (its start or end
+  // along the street) has panes only above the neighbour it abuts there (`before`, `after`).
+  void Windows(const Footprint& footprint, double floors, double before, double after) {
     MeshBuilder& mesh = window_mesh_;
     const Pose2& pose = footprint.pose;
     struct Face {
@@ -604,6 +739,7 @@ class StaticBuilder {
           const bool lit = random_.Uniform(0.0, 1.0) < 0.4;
           // One draw per bay as before, so that the town placed after the windows is unchanged.
           for (int other = bay + 1; other <= last; ++other) (void)random_.Uniform(0.0, 1.0);
+          if (z0 < (face.normal.x > 0.5 ? after : face.normal.x < -0.5 ? before : 0.0)) continue;
           mesh.SetMaterial(kGlass, SemanticClass::kBuilding,
                            lit ? Shading::kWindow : Shading::kLit);
           const Vec2 a = pose.ToWorld(c + face.axis * from);
@@ -630,7 +766,7 @@ class StaticBuilder {
           const double height = random_.Uniform(4.5, 7.0);
           const double crown = random_.Uniform(2.2, 3.2);
           mesh.SetMaterial({85, 65, 45}, SemanticClass::kVegetation, Shading::kLit, Detail::kSmall);
-          mesh.Box(trunk, 0.3, 0.3, kKerbHeight, height - crown + 0.3);
+          mesh.Box(trunk, 0.3, 0.3, kKerbHeight, height - crown + 0.3, false);  // top in crown
           const Rgb leaves = Pick(random_, {{60, 100, 45}, {75, 115, 50}, {55, 90, 50}});
           mesh.SetMaterial(leaves, SemanticClass::kVegetation);
           const Pose2 top{trunk.position, at.heading + random_.Uniform(0.0, 1.5)};
@@ -639,13 +775,15 @@ class StaticBuilder {
           mesh.Box({trunk.position, top.heading + 0.785}, 0.7 * crown, 0.7 * crown, height,
                    height + 0.6);
         } else {
-          // A street lamp at the kerb, its arm over the road.
+          // A street lamp at the kerb, its arm over the road. Pole, arm and head are all
+          // about kThinSize across: a thin feature for the levels of detail.
           MeshBuilder& lamp = At(kDetail);
           const Pose2 pole{at.ToWorld({0.0, half - 0.35}), at.heading};
-          lamp.SetMaterial(kPoleGrey, SemanticClass::kPole);
+          lamp.SetMaterial(kPoleGrey, SemanticClass::kPole, Shading::kLit, Detail::kThin);
           lamp.Box(pole, 0.16, 0.16, kKerbHeight, 6.6);
           lamp.LocalBox(pole, 0.0, 0.8, 0.1, 1.6, 6.45, 6.55);
-          lamp.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow);
+          lamp.SetMaterial({200, 200, 190}, SemanticClass::kPole, Shading::kNightGlow,
+                           Detail::kThin);
           lamp.LocalBox(pole, 0.0, 1.45, 0.3, 0.6, 6.3, 6.45);
           // Its pool of light, just above the sidewalk so that the kerb does not cut it.
           LightPool(At(kLight), pole.ToWorld({0.0, 1.45}), 8.0, {72, 56, 34}, kKerbHeight + 0.02);
@@ -656,9 +794,11 @@ class StaticBuilder {
 
   // The terrain, one quad per tile, except that no ground is drawn under the roads' own
   // rectangles (a whole depth-rejected layer under much of each picture's lower half).
-  // Watertight: a tile with cut-outs is a grid whose lines are the cut-outs' edges in its
-  // whole tile column (x) and row (y), and a tile beside it fans over those same points on the
-  // shared edge, so that no vertex lies on another piece's edge; the cut-outs lie under road
+  // Watertight: a tile with cut-outs is a grid whose lines are its own cut-outs' edges, and
+  // every piece on a tile's border takes the points where its neighbour's lines meet the
+  // shared edge too (fanned), so that no vertex lies on another piece's edge (lines through a
+  // whole tile column and row, as before the fifth round, cost twice the triangles); the
+  // cut-outs lie under road
   // surface, and a wall (skirt) round each from the ground up to the road stops every ray that
   // would pass under the road's edge into the hole.
   void Ground() {
@@ -683,9 +823,9 @@ class StaticBuilder {
       r = {r.x0 + kCutMargin, r.y0 + kCutMargin, r.x1 - kCutMargin, r.y1 - kCutMargin, r.z};
       if (r.x1 - r.x0 > 0.5 && r.y1 - r.y0 > 0.5) cuts.push_back(r);
     }
-    // Per tile, the cut-outs clipped to it; per column and row, their edges inside it.
+    // Per tile, the cut-outs clipped to it and their edges inside it (x and y lines).
     std::map<std::pair<long, long>, std::vector<Rect>> clipped;
-    std::map<long, std::vector<double>> xs, ys;
+    std::map<std::pair<long, long>, std::vector<double>> xs, ys;
     for (const Rect& r : cuts) {
       const long i0 = std::max(0L, static_cast<long>(std::floor((r.x0 - x0) / kTileSize)));
       const long i1 = std::min(columns - 1, static_cast<long>(std::floor((r.x1 - x0) / kTileSize)));
@@ -702,10 +842,10 @@ class StaticBuilder {
           if (c.x1 - c.x0 < 1e-6 || c.y1 - c.y0 < 1e-6) continue;
           clipped[{i, j}].push_back(c);
           for (const double x : {c.x0, c.x1}) {
-            if (x > tx0 && x < tx0 + kTileSize) xs[i].push_back(x);
+            if (x > tx0 && x < tx0 + kTileSize) xs[{i, j}].push_back(x);
           }
           for (const double y : {c.y0, c.y1}) {
-            if (y > ty0 && y < ty0 + kTileSize) ys[j].push_back(y);
+            if (y > ty0 && y < ty0 + kTileSize) ys[{i, j}].push_back(y);
           }
         }
       }
@@ -717,12 +857,67 @@ class StaticBuilder {
       }
     }
     auto cut = [&](long i, long j) { return clipped.count({i, j}) > 0; };
-    auto lines_of = [](const std::map<long, std::vector<double>>& m, long k) {
-      const auto it = m.find(k);
+    auto lines_of = [](const std::map<std::pair<long, long>, std::vector<double>>& m, long i,
+                       long j) {
+      const auto it = m.find({i, j});
       return it == m.end() ? std::vector<double>{} : it->second;
     };
     MeshBuilder& mesh = At(kGround);
     mesh.SetMaterial(kGrass, SemanticClass::kTerrain);
+    // Away from the roads, kGroundBlock x kGroundBlock tiles without cut-outs are one piece:
+    // along a side whose neighbour is not such a block too, with every tile's corner and the
+    // points where the neighbours' lines meet it, so that the pieces there meet it vertex to
+    // vertex. Far off, a tile's quad covers a few pixels but costs a triangle's set-up (half
+    // the ground's triangles lay beyond 150 m).
+    auto plain_block = [&](long bi, long bj) {
+      if (bi < 0 || bj < 0 || (bi + 1) * kGroundBlock > columns || (bj + 1) * kGroundBlock > rows) {
+        return false;
+      }
+      for (long i = bi * kGroundBlock; i < (bi + 1) * kGroundBlock; ++i) {
+        for (long j = bj * kGroundBlock; j < (bj + 1) * kGroundBlock; ++j) {
+          if (cut(i, j)) return false;
+        }
+      }
+      return true;
+    };
+    for (long bi = 0; bi * kGroundBlock < columns; ++bi) {
+      for (long bj = 0; bj * kGroundBlock < rows; ++bj) {
+        if (!plain_block(bi, bj)) continue;
+        const double size = kGroundBlock * kTileSize;
+        const double bx0 = x0 + static_cast<double>(bi) * size;
+        const double by0 = y0 + static_cast<double>(bj) * size;
+        std::vector<Point3> rim;
+        // From corner (cx, cy) along (dx, dy); the tiles outside it along that side start at
+        // (i, j) and go on by (di, dj).
+        auto side = [&](double cx, double cy, double dx, double dy, long i, long j, long di,
+                        long dj, bool block) {
+          for (long k = 0; k < (block ? 1 : kGroundBlock); ++k) {
+            const double t = static_cast<double>(k) * kTileSize;
+            rim.push_back({cx + dx * t, cy + dy * t, kGroundZ});
+            if (block) continue;
+            // The neighbour's lines across this edge, in the side's direction.
+            std::vector<double> at = lines_of(dx != 0.0 ? xs : ys, i + k * di, j + k * dj);
+            if (dx < 0.0 || dy < 0.0) std::reverse(at.begin(), at.end());
+            for (const double v : at) {
+              rim.push_back(dx != 0.0 ? Point3{v, cy, kGroundZ} : Point3{cx, v, kGroundZ});
+            }
+          }
+        };
+        const long i0 = bi * kGroundBlock, j0 = bj * kGroundBlock, n = kGroundBlock;
+        side(bx0, by0, 1.0, 0.0, i0, j0 - 1, 1, 0, plain_block(bi, bj - 1));
+        side(bx0 + size, by0, 0.0, 1.0, i0 + n, j0, 0, 1, plain_block(bi + 1, bj));
+        side(bx0 + size, by0 + size, -1.0, 0.0, i0 + n - 1, j0 + n, -1, 0, plain_block(bi, bj + 1));
+        side(bx0, by0 + size, 0.0, -1.0, i0 - 1, j0 + n - 1, 0, -1, plain_block(bi - 1, bj));
+        if (rim.size() == 4) {
+          mesh.Quad(rim[0], rim[1], rim[2], rim[3]);
+          continue;
+        }
+        const Point3 centre{bx0 + 0.5 * size, by0 + 0.5 * size, kGroundZ};
+        for (std::size_t k = 0; k < rim.size(); ++k) {
+          mesh.Triangle(centre, rim[k], rim[(k + 1) % rim.size()]);
+        }
+      }
+    }
     for (long i = 0; i < columns; ++i) {
       for (long j = 0; j < rows; ++j) {
         const double tx0 = x0 + static_cast<double>(i) * kTileSize;
@@ -730,59 +925,68 @@ class StaticBuilder {
         const double tx1 = tx0 + kTileSize, ty1 = ty0 + kTileSize;
         ground_.Add(static_cast<float>(tx0), static_cast<float>(ty0), static_cast<float>(kGroundZ));
         ground_.Add(static_cast<float>(tx1), static_cast<float>(ty1), static_cast<float>(kGroundZ));
-        std::vector<double> gx = lines_of(xs, i), gy = lines_of(ys, j);
-        if (cut(i, j)) {
-          gx.insert(gx.begin(), tx0);
-          gx.push_back(tx1);
-          gy.insert(gy.begin(), ty0);
-          gy.push_back(ty1);
-          const std::vector<Rect>& holes = clipped[{i, j}];
-          for (std::size_t a = 0; a + 1 < gx.size(); ++a) {
-            for (std::size_t b = 0; b + 1 < gy.size(); ++b) {
-              const double cx = 0.5 * (gx[a] + gx[a + 1]), cy = 0.5 * (gy[b] + gy[b + 1]);
-              const bool hole = std::any_of(holes.begin(), holes.end(), [&](const Rect& h) {
-                return cx > h.x0 && cx < h.x1 && cy > h.y0 && cy < h.y1;
-              });
-              if (hole) continue;
-              mesh.Quad({gx[a], gy[b], kGroundZ}, {gx[a + 1], gy[b], kGroundZ},
-                        {gx[a + 1], gy[b + 1], kGroundZ}, {gx[a], gy[b + 1], kGroundZ});
+        if (plain_block(i / kGroundBlock, j / kGroundBlock)) continue;
+        // Where the neighbours' lines meet this tile's edges: below, right, above, left.
+        const std::vector<double> below = lines_of(xs, i, j - 1), right = lines_of(ys, i + 1, j),
+                                  above = lines_of(xs, i, j + 1), left = lines_of(ys, i - 1, j);
+        // A piece of ground from (ax, ay) to (bx, by): a quad, or fanned through the points of
+        // `below` ... `left` that lie inside those of its sides that are on the tile's border.
+        auto piece = [&](double ax, double ay, double bx, double by) {
+          std::vector<Point3> rim;
+          auto side = [&](Point3 from, bool border, const std::vector<double>& at, bool x,
+                          bool down) {
+            rim.push_back(from);
+            if (!border) return;
+            const double lo = x ? std::min(ax, bx) : std::min(ay, by);
+            const double hi = x ? std::max(ax, bx) : std::max(ay, by);
+            const std::size_t first = rim.size();
+            for (const double v : at) {
+              if (v <= lo || v >= hi) continue;
+              rim.push_back(x ? Point3{v, from.y, kGroundZ} : Point3{from.x, v, kGroundZ});
             }
+            if (down) std::reverse(rim.begin() + static_cast<std::ptrdiff_t>(first), rim.end());
+          };
+          side({ax, ay, kGroundZ}, ay == ty0, below, true, false);
+          side({bx, ay, kGroundZ}, bx == tx1, right, false, false);
+          side({bx, by, kGroundZ}, by == ty1, above, true, true);
+          side({ax, by, kGroundZ}, ax == tx0, left, false, true);
+          if (rim.size() == 4) {
+            mesh.Quad(rim[0], rim[1], rim[2], rim[3]);
+            return;
           }
-          // Skirts: each hole's walls face out of it, from the ground up to the road (not
-          // where it goes on into the next tile).
-          for (const Rect& h : holes) {
-            const Vec2 c[4] = {{h.x0, h.y0}, {h.x1, h.y0}, {h.x1, h.y1}, {h.x0, h.y1}};
-            const Vec2 n[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
-            for (std::size_t k = 0; k < 4; ++k) {
-              if (h.own[k]) mesh.Wall(c[k], c[(k + 1) % 4], n[k], kGroundZ, h.z);
-            }
-          }
-          continue;
-        }
-        // An uncut tile: one quad, or a fan through the grid points of its cut neighbours.
-        std::vector<Point3> rim;
-        auto edge = [&](Vec2 from, Vec2 to, bool split, const std::vector<double>& at, bool x) {
-          rim.push_back({from.x, from.y, kGroundZ});
-          if (!split) return;
-          std::vector<double> points = at;
-          if ((x ? to.x < from.x : to.y < from.y)) std::reverse(points.begin(), points.end());
-          for (const double v : points) {
-            rim.push_back(x ? Point3{v, from.y, kGroundZ} : Point3{from.x, v, kGroundZ});
+          const Point3 centre{0.5 * (ax + bx), 0.5 * (ay + by), kGroundZ};
+          for (std::size_t k = 0; k < rim.size(); ++k) {
+            mesh.Triangle(centre, rim[k], rim[(k + 1) % rim.size()]);
           }
         };
-        const bool below = cut(i, j - 1), right = cut(i + 1, j), above = cut(i, j + 1),
-                   left = cut(i - 1, j);
-        edge({tx0, ty0}, {tx1, ty0}, below, gx, true);
-        edge({tx1, ty0}, {tx1, ty1}, right, gy, false);
-        edge({tx1, ty1}, {tx0, ty1}, above, gx, true);
-        edge({tx0, ty1}, {tx0, ty0}, left, gy, false);
-        if (rim.size() == 4) {
-          mesh.Quad(rim[0], rim[1], rim[2], rim[3]);
+        if (!cut(i, j)) {
+          // An uncut tile: one quad, or a fan through the lines of its cut neighbours.
+          piece(tx0, ty0, tx1, ty1);
           continue;
         }
-        const Point3 centre{0.5 * (tx0 + tx1), 0.5 * (ty0 + ty1), kGroundZ};
-        for (std::size_t k = 0; k < rim.size(); ++k) {
-          mesh.Triangle(centre, rim[k], rim[(k + 1) % rim.size()]);
+        std::vector<double> gx = lines_of(xs, i, j), gy = lines_of(ys, i, j);
+        gx.insert(gx.begin(), tx0);
+        gx.push_back(tx1);
+        gy.insert(gy.begin(), ty0);
+        gy.push_back(ty1);
+        const std::vector<Rect>& holes = clipped[{i, j}];
+        for (std::size_t a = 0; a + 1 < gx.size(); ++a) {
+          for (std::size_t b = 0; b + 1 < gy.size(); ++b) {
+            const double cx = 0.5 * (gx[a] + gx[a + 1]), cy = 0.5 * (gy[b] + gy[b + 1]);
+            const bool hole = std::any_of(holes.begin(), holes.end(), [&](const Rect& h) {
+              return cx > h.x0 && cx < h.x1 && cy > h.y0 && cy < h.y1;
+            });
+            if (!hole) piece(gx[a], gy[b], gx[a + 1], gy[b + 1]);
+          }
+        }
+        // Skirts: each hole's walls face out of it, from the ground up to the road (not where
+        // it goes on into the next tile).
+        for (const Rect& h : holes) {
+          const Vec2 c[4] = {{h.x0, h.y0}, {h.x1, h.y0}, {h.x1, h.y1}, {h.x0, h.y1}};
+          const Vec2 n[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+          for (std::size_t k = 0; k < 4; ++k) {
+            if (h.own[k]) mesh.Wall(c[k], c[(k + 1) % 4], n[k], kGroundZ, h.z);
+          }
         }
       }
     }
@@ -852,9 +1056,18 @@ class StaticBuilder {
     }
     for (const auto& [key, vertices] : buckets) {
       if (key.layer != kDetail) continue;
+      // Thin features (the lamps) first, as in the other tiles.
       DrawRange tile{scene.vertices.size(), vertices.size(), {}};
-      for (const Vertex& vertex : vertices) tile.bounds.Add(vertex.x, vertex.y, vertex.z);
-      scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
+      for (const bool thin : {true, false}) {
+        for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
+          if ((vertices[i].detail == Detail::kThin) != thin) continue;
+          for (std::size_t k = i; k < i + 3; ++k) {
+            tile.bounds.Add(vertices[k].x, vertices[k].y, vertices[k].z);
+            scene.vertices.push_back(vertices[k]);
+          }
+          if (thin) tile.thin += 3;
+        }
+      }
       scene.detail_tiles.push_back(tile);
     }
     const std::vector<Vertex>& walls = building_mesh_.vertices();
@@ -917,6 +1130,23 @@ Rgb ClothesColour(ActorId id, std::uint64_t part) {
   return kClothes[MixSeed(part, id.value) % std::size(kClothes)];
 }
 
+// A vehicle lamp: one upright quad `x` metres along the frame (facing forward where x > 0, back
+// where x < 0), `width` wide round y = cy. The thin box it replaces showed little more than
+// this face but cost five faces of per-triangle rasteriser work.
+void Lamp(MeshBuilder& mesh, const Pose2& frame, double x, double cy, double width, double z0,
+          double z1) {
+  const Vec2 a = frame.ToWorld({x, cy - 0.5 * width});
+  const Vec2 b = frame.ToWorld({x, cy + 0.5 * width});
+  mesh.Wall(a, b, frame.Forward() * (x > 0.0 ? 1.0 : -1.0), z0, z1);
+}
+
+// A wheel: a box of `diameter` x `diameter` standing on the road, `width` wide, at (cx, cy) in
+// the frame, without its top face, which lies inside the body above it.
+void Wheel(MeshBuilder& mesh, const Pose2& frame, double cx, double cy, double diameter,
+           double width) {
+  mesh.LocalBox(frame, cx, cy, diameter, width, 0.0, diameter, false);
+}
+
 // Beacons on the roof of an emergency vehicle with its lights on: red and blue, swapping
 // every 5 ticks.
 void Beacons(MeshBuilder& mesh, const Pose2& pose, double x, double width, double top,
@@ -943,7 +1173,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
   mesh.SetMaterial(kTyre, cls);
   for (const double fx : {0.5 * l - 0.85, -(0.5 * l - 0.85)}) {
     for (const double fy : {0.5 * w - 0.14, -(0.5 * w - 0.14)}) {
-      mesh.LocalBox(pose, fx, fy, 0.64, 0.26, 0.0, 0.64);
+      Wheel(mesh, pose, fx, fy, 0.64, 0.26);
     }
   }
   mesh.SetMaterial(paint, cls);
@@ -961,7 +1191,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
   // Head lamps glow at night; tail lamps are bright while the car stands (held on its brakes).
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.38, -(0.5 * w - 0.38)}) {
-    mesh.LocalBox(pose, 0.5 * l, fy, 0.04, 0.34, 0.68, 0.84);
+    Lamp(mesh, pose, 0.5 * l + 0.02, fy, 0.34, 0.68, 0.84);
   }
   const bool braking = Norm(actor.velocity) < 0.5;
   if (braking) {
@@ -970,7 +1200,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
     mesh.SetMaterial({130, 15, 12}, cls, Shading::kNightGlow);
   }
   for (const double fy : {0.5 * w - 0.3, -(0.5 * w - 0.3)}) {
-    mesh.LocalBox(pose, -0.5 * l, fy, 0.04, 0.3, 0.74, 0.9);
+    Lamp(mesh, pose, -(0.5 * l + 0.02), fy, 0.3, 0.74, 0.9);
   }
 }
 
@@ -983,7 +1213,7 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint
   mesh.SetMaterial(kTyre, cls);
   for (const double fx : {0.5 * l - 1.4, -(0.5 * l - 1.6), -(0.5 * l - 2.9)}) {
     for (const double fy : {0.5 * w - 0.2, -(0.5 * w - 0.2)}) {
-      mesh.LocalBox(pose, fx, fy, 1.0, 0.34, 0.0, 1.0);
+      Wheel(mesh, pose, fx, fy, 1.0, 0.34);
     }
   }
   const Rgb paint = VehicleColour(actor.id);
@@ -1003,28 +1233,29 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint
   if (beacons) Beacons(mesh, pose, 0.5 * l - 1.15, w, bus ? 3.1 : 2.8, cls, frame);
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.35, -(0.5 * w - 0.35)}) {
-    mesh.LocalBox(pose, 0.5 * l, fy, 0.06, 0.3, 0.7, 0.9);
+    Lamp(mesh, pose, 0.5 * l + 0.03, fy, 0.3, 0.7, 0.9);
   }
   mesh.SetMaterial({130, 15, 12}, cls, Shading::kNightGlow);
   for (const double fy : {0.5 * w - 0.3, -(0.5 * w - 0.3)}) {
-    mesh.LocalBox(pose, -0.5 * l, fy, 0.06, 0.3, 0.8, 1.0);
+    Lamp(mesh, pose, -(0.5 * l + 0.03), fy, 0.3, 0.8, 1.0);
   }
 }
 
 void Person(MeshBuilder& mesh, const Pose2& pose, ActorId id, SemanticClass cls, double base) {
   mesh.SetMaterial(ClothesColour(id, 1), cls);
   if (base == 0.0) {
-    for (const double fy : {0.1, -0.1}) mesh.LocalBox(pose, 0.0, fy, 0.18, 0.15, 0.0, 0.86);
+    // Legs, their tops under the torso.
+    for (const double fy : {0.1, -0.1}) mesh.LocalBox(pose, 0.0, fy, 0.18, 0.15, 0.0, 0.86, false);
   } else {
     for (const double fy : {0.13, -0.13}) {
       mesh.LocalBox(pose, 0.1, fy, 0.16, 0.12, base - 0.45, base + 0.05);
     }
   }
   const double hip = base == 0.0 ? 0.86 : base;
+  // Torso and arms, one colour, as one box: the arms hung 1 cm off the torso, a gap no camera
+  // resolves, and cost two boxes of small triangles.
   mesh.SetMaterial(ClothesColour(id, 2), cls);
-  mesh.LocalBox(pose, 0.0, 0.0, 0.24, 0.42, hip, hip + 0.6);
-  for (const double fy : {0.27, -0.27})
-    mesh.LocalBox(pose, 0.0, fy, 0.12, 0.1, hip - 0.05, hip + 0.55);
+  mesh.LocalBox(pose, 0.0, 0.0, 0.24, 0.64, hip, hip + 0.6);
   static constexpr Rgb kSkin[] = {{225, 185, 150}, {170, 120, 85}, {110, 75, 50}};
   mesh.SetMaterial(kSkin[MixSeed(3, id.value) % std::size(kSkin)], cls);
   mesh.LocalBox(pose, 0.0, 0.0, 0.2, 0.18, hip + 0.64, hip + 0.9);
@@ -1170,7 +1401,7 @@ void TrafficLight(MeshBuilder& mesh, const StopLine& line, SignalState state) {
   const Vec2 base = line.right + right * 1.0;
   const Pose2 pole{base, line.lane_heading};
   mesh.SetMaterial(kPoleGrey, SemanticClass::kPole);
-  mesh.Box(pole, 0.16, 0.16, 0.0, 3.0);
+  mesh.Box(pole, 0.16, 0.16, 0.0, 3.0, false);  // its top inside the housing
   mesh.SetMaterial(kHousing, SemanticClass::kTrafficLight);
   mesh.Box(pole, 0.32, 0.4, 3.0, 4.15);
   struct Lamp {
@@ -1293,14 +1524,30 @@ void MeshBuilder::FadedQuad(const std::array<Point3, 4>& p, const std::array<Rgb
 }
 
 void MeshBuilder::LocalBox(const Pose2& frame, double cx, double cy, double length, double width,
-                           double z0, double z1) {
-  Box({frame.ToWorld({cx, cy}), frame.heading}, length, width, z0, z1);
+                           double z0, double z1, bool top) {
+  Box({frame.ToWorld({cx, cy}), frame.heading}, length, width, z0, z1, top);
 }
 
 void MeshBuilder::Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1) {
   const double n = Norm(normal);
   const Point3 nn{normal.x / n, normal.y / n, 0.0};
   EmitQuad({P(a, z0), P(b, z0), P(b, z1), P(a, z1)}, nn);
+}
+
+void MeshBuilder::Fan(const std::vector<Point3>& rim, const Point3& normal) {
+  if (rim.size() == 4) {
+    EmitQuad({rim[0], rim[1], rim[2], rim[3]}, normal);
+    return;
+  }
+  Point3 centre{0.0, 0.0, 0.0};
+  for (const Point3& p : rim) centre = {centre.x + p.x, centre.y + p.y, centre.z + p.z};
+  const double n = static_cast<double>(rim.size());
+  centre = {centre.x / n, centre.y / n, centre.z / n};
+  for (std::size_t k = 0; k < rim.size(); ++k) {
+    Emit(centre, normal);
+    Emit(rim[k], normal);
+    Emit(rim[(k + 1) % rim.size()], normal);
+  }
 }
 
 void MeshBuilder::EmitQuad(const std::array<Point3, 4>& p, const Point3& n) {
@@ -1312,7 +1559,8 @@ void MeshBuilder::EmitQuad(const std::array<Point3, 4>& p, const Point3& n) {
   Emit(p[3], n);
 }
 
-void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0, double z1) {
+void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0, double z1,
+                      bool top) {
   const Vec2 f = pose.Forward() * (0.5 * length);
   const Vec2 l = pose.Left() * (0.5 * width);
   const Vec2 c = pose.position;
@@ -1321,7 +1569,7 @@ void MeshBuilder::Box(const Pose2& pose, double length, double width, double z0,
   Wall(bl, br, -f, z0, z1);
   Wall(fl, bl, l, z0, z1);
   Wall(br, fr, -l, z0, z1);
-  EmitQuad({P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)}, {0.0, 0.0, 1.0});
+  if (top) EmitQuad({P(fl, z1), P(bl, z1), P(br, z1), P(fr, z1)}, {0.0, 0.0, 1.0});
 }
 
 void MeshBuilder::Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset,

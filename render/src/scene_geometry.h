@@ -68,13 +68,14 @@ class MeshBuilder {
   void Triangle(const Point3& a, const Point3& b, const Point3& c);
   /// a, b, c, d in order around the quad.
   void Quad(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
-  /// An oriented box on `pose` (footprint centre, heading), from z0 to z1, no bottom face.
-  void Box(const Pose2& pose, double length, double width, double z0, double z1);
+  /// An oriented box on `pose` (footprint centre, heading), from z0 to z1, no bottom face, and
+  /// no top face unless `top` (leave it out where it lies inside what stands on it).
+  void Box(const Pose2& pose, double length, double width, double z0, double z1, bool top = true);
   /// A vertical wall from a to b, z0 to z1, facing `normal` (horizontal).
   void Wall(Vec2 a, Vec2 b, Vec2 normal, double z0, double z1);
   /// A box given in `frame`'s local coordinates (x forward, y left) centred at (cx, cy).
   void LocalBox(const Pose2& frame, double cx, double cy, double length, double width, double z0,
-                double z1);
+                double z1, bool top = true);
   /// A flat strip along `line` at height z, from `left` metres left of it to `right` metres
   /// right of it (signed offsets: left of the line positive).
   void Ribbon(const std::vector<Vec2>& line, double left_offset, double right_offset, double z);
@@ -84,6 +85,9 @@ class MeshBuilder {
   void FadedTriangle(const Point3& a, Rgb a_colour, const Point3& b, const Point3& c);
   /// A flat quad facing up with a colour per corner.
   void FadedQuad(const std::array<Point3, 4>& corners, const std::array<Rgb, 4>& colours);
+  /// A flat convex polygon facing `normal` (a unit vector): four corners as two triangles, more
+  /// fanned from their centroid (a wall with vertices along its edges where others meet it).
+  void Fan(const std::vector<Point3>& rim, const Point3& normal);
   /// A flat polygon (fan from its centroid) at height z.
   void Polygon(const std::vector<Vec2>& outline, double z);
 
