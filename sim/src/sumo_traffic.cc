@@ -32,6 +32,11 @@ constexpr int kRouteAttempts = 10;
 // at tick 6).
 constexpr double kEgoSpawnClearance = 40.0;  // m
 constexpr int kSpawnAttempts = 10;
+// KeepClearOfEgo: a background car moving at least kMovingGuard m/s stops kGuardGap m short of
+// an ego straight ahead, braking at up to kGuardBraking m/s^2 (a tick's worth at a time).
+constexpr double kMovingGuard = 0.5;
+constexpr double kGuardBraking = 6.0;
+constexpr double kGuardGap = 1.0;
 
 // SUMO angle: degrees clockwise from north. Ours: radians counter-clockwise from east.
 double ToSumoAngle(double heading) {
@@ -168,6 +173,7 @@ void SumoTraffic::AddEgo(const SumoTrafficParams& params) {
   libsumo::VehicleType::setMinGap(type, kEgoMinGap);
   ego_.sumo_id = kEgoId;
   ego_.length = params.ego_length;
+  ego_.width = params.ego_width;
   ego_.pose = params.ego_start;
   ego_.type = type;
   ego_.route_edges = EdgesAlong(params.ego_route);
@@ -409,6 +415,7 @@ void SumoTraffic::Step() {
     for (auto& [id, mirrored] : mirrored_) PushMirrored(mirrored);
     libsumo::Simulation::step();
     ReadActors();
+    KeepClearOfEgo();
     RemoveFromClosedLanes();
     if (spawning_) SpawnBackground();
     if (density_on_) StepDensity();
@@ -418,6 +425,31 @@ void SumoTraffic::Step() {
     RethrowAsRuntimeError(error);
   } catch (const libsumo::FatalTraCIError& error) {
     RethrowAsRuntimeError(error);
+  }
+}
+
+void SumoTraffic::KeepClearOfEgo() {
+  for (const ActorView& car : actors_) {
+    const double speed = Norm(car.velocity);
+    if (speed < kMovingGuard) continue;
+    // The ego's nearest corner-to-bumper distance along the car's heading, if it overlaps the
+    // car's lane-wide corridor straight ahead.
+    const Vec2 local = car.pose.ToLocal(ego_.pose.position);
+    const double reach =
+        std::abs(std::sin(ego_.pose.heading - car.pose.heading)) * ego_.length / 2.0 +
+        std::abs(std::cos(ego_.pose.heading - car.pose.heading)) * ego_.width / 2.0;
+    if (std::abs(local.y) > car.width / 2.0 + reach) continue;
+    const double along =
+        std::abs(std::cos(ego_.pose.heading - car.pose.heading)) * ego_.length / 2.0 +
+        std::abs(std::sin(ego_.pose.heading - car.pose.heading)) * ego_.width / 2.0;
+    const double gap = local.x - car.length / 2.0 - along;
+    const double stopping = speed * speed / (2.0 * kGuardBraking) + kGuardGap;
+    if (gap < -0.5 || gap > stopping) continue;
+    const double safe = std::sqrt(2.0 * kGuardBraking * std::max(gap - kGuardGap, 0.0));
+    if (safe >= speed) continue;
+    const auto driven = driven_.find(car.id);
+    if (driven == driven_.end()) continue;
+    libsumo::Vehicle::slowDown(driven->second.sumo_id, safe, kTickSeconds);
   }
 }
 

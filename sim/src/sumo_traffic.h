@@ -111,6 +111,7 @@ class SumoTraffic {
     std::string type;
     Pose2 pose;
     double length{0.0};
+    double width{0.0};
     double speed{0.0};
     std::vector<std::string> route_edges;  ///< The planned route's edges, when known.
     bool on_route{false};                  ///< Moved along route_edges (keepRoute=1).
@@ -185,6 +186,10 @@ class SumoTraffic {
   bool InPassengerLane(const Pose2& pose) const;
   void ReadActors();
   void RemoveFromClosedLanes();
+  /// Brakes a background car that would run into the ego straight ahead of it: SUMO's
+  /// car-following sees the ego only as the leader on its own lane, not standing at an angle
+  /// across a junction's internal lanes (DOS_03_1: rear-ended while turning left).
+  void KeepClearOfEgo();
   std::vector<std::string> EdgesAlong(const std::vector<Vec2>& points) const;
   // Density mode and pedestrians (background_activity.cc).
   void StartDensity();

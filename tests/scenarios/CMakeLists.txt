@@ -32,3 +32,7 @@ set_tests_properties(scenario_bench2drive220_outcomes PROPERTIES LABELS long TIM
 loopbench_add_test(scenario_dos100_outcomes_test SOURCES dos_outcomes_test.cc
   DEPS loopbench::runner loopbench::metrics LABEL long)
 add_dependencies(scenario_dos100_outcomes_test loopbench_towns)
+# Two dos100 cases with the expert: background cars do not run into it inside a junction.
+loopbench_add_test(scenario_dos_rear_end_test SOURCES dos_rear_end_test.cc
+  DEPS loopbench::runner loopbench::metrics LABEL integration)
+add_dependencies(scenario_dos_rear_end_test loopbench_towns)
