@@ -586,8 +586,6 @@ double ExpertPlanner::OcclusionSpeedCap(const Observation& observation) const {
   }
   if (points[start].in_junction) to_junction = 0.0;
   if (to_junction < 0.0) return 1e9;
-  for (size_t i = start; i < end && i < points.size(); ++i) {
-  }
   bool occluded = false;
   for (const ActorView& actor : *observation.actors) {
     const bool large = actor.subtype == ActorSubtype::kTruck ||
