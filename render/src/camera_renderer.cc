@@ -71,14 +71,21 @@ class OcclusionMap {
         inside = (view.eye.x - a[0]) * (b[1] - a[1]) - (view.eye.y - a[1]) * (b[0] - a[0]) <= 0.0;
       }
       if (inside) continue;
+      // The box's eight corners in clip space, each projected once (not once per wall).
+      std::array<Homogeneous, 8> box{};
       for (std::size_t k = 0; k < 4; ++k) {
-        const auto& a = o.corners[k];
-        const auto& b = o.corners[(k + 1) % 4];
+        box[k] = ToClip(view, o.corners[k][0], o.corners[k][1], 0.0);
+        box[k + 4] = ToClip(view, o.corners[k][0], o.corners[k][1], o.height);
+      }
+      // A box wholly beyond one side of the frustum covers no cell (every point of its walls,
+      // cut at the near plane or not, lies beyond that side too): most boxes in range are
+      // outside a camera's field of view.
+      if (OutsideFrustum(box)) continue;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const std::size_t k1 = (k + 1) % 4;
         // The wall cut at the near plane (a wall beside the camera reaching behind it hides
         // the most), then projected and fanned.
-        const std::array<Homogeneous, 4> wall{
-            ToClip(view, a[0], a[1], 0.0), ToClip(view, b[0], b[1], 0.0),
-            ToClip(view, b[0], b[1], o.height), ToClip(view, a[0], a[1], o.height)};
+        const std::array<Homogeneous, 4> wall{box[k], box[k1], box[k1 + 4], box[k + 4]};
         std::array<Clip, 8> q{};
         std::size_t n = 0;
         for (std::size_t i = 0; i < 4; ++i) {
@@ -145,6 +152,20 @@ class OcclusionMap {
     return {m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
             m[12] * x + m[13] * y + m[14] * z + m[15]};
   }
+  // True when all the points lie beyond one of the frustum's four sides or behind the plane
+  // where walls are cut (clip-space tests, linear in the points, so they hold for every point
+  // between them too).
+  static bool OutsideFrustum(const std::array<Homogeneous, 8>& points) {
+    bool left = true, right = true, below = true, above = true, behind = true;
+    for (const Homogeneous& p : points) {
+      left = left && p.x < -p.w;
+      right = right && p.x > p.w;
+      below = below && p.y < -p.w;
+      above = above && p.y > p.w;
+      behind = behind && p.w <= kMinW;
+    }
+    return left || right || below || above || behind;
+  }
   static Clip Project(const CameraView& view, double x, double y, double z) {
     const Mat4& m = view.view_projection;
     const double cx = m[0] * x + m[1] * y + m[2] * z + m[3];
@@ -181,18 +202,64 @@ class OcclusionMap {
     const int i1 = Ceil(std::max({ax, bx, cx}), kColumns);
     const int j0 = Floor(std::min({ay, by, cy}), kRows);
     const int j1 = Ceil(std::max({ay, by, cy}), kRows);
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        if (inside(i, j) && inside(i + 1, j) && inside(i, j + 1) && inside(i + 1, j + 1)) {
-          float& cell = depth_[static_cast<std::size_t>(j * kColumns + i)];
-          cell = std::min(cell, far);
-          any_ = true;
+    // The grid points inside a triangle form one run per grid row. Each row's run is found
+    // from where the row crosses the three edges and then settled with the exact test above
+    // at its two ends only, so a large face costs its rows, not its cells (the same cells as
+    // testing every point: compared map for map on the tests' and the benchmarks' views).
+    for (int j = j0; j <= j1 + 1; ++j) {
+      const double py = j;
+      double lo = i0, hi = i1 + 1;
+      bool empty = false;
+      const std::array<std::array<double, 4>, 3> edges{
+          {{ax, ay, bx, by}, {bx, by, cx, cy}, {cx, cy, ax, ay}}};
+      for (const auto& [px0, py0, px1, py1] : edges) {
+        const double c = s * ((px1 - px0) * (py - py0));
+        const double d = s * (py1 - py0);
+        if (d == 0.0) {
+          empty = empty || c < 0.0;
+        } else if (d > 0.0) {
+          hi = std::min(hi, px0 + c / d);
+        } else {
+          lo = std::max(lo, px0 + c / d);
         }
+      }
+      int first = 1, last = 0;  // an empty run
+      if (!empty && lo <= hi + 2.0) {
+        first = static_cast<int>(std::ceil(std::clamp(lo, i0 - 1.0, i1 + 2.0)));
+        last = static_cast<int>(std::floor(std::clamp(hi, i0 - 1.0, i1 + 2.0)));
+        first = std::clamp(first, i0, i1 + 1);
+        last = std::clamp(last, i0, i1 + 1);
+        while (first > i0 && inside(first - 1, py)) --first;
+        const int stop = std::min(std::max(last, first) + 2, i1 + 1);
+        while (first <= stop && !inside(first, py)) ++first;
+        if (first > stop) {
+          first = 1;
+          last = 0;
+        } else {
+          last = std::max(last, first);
+          while (last < i1 + 1 && inside(last + 1, py)) ++last;
+          while (last > first && !inside(last, py)) --last;
+        }
+      }
+      run_first_[static_cast<std::size_t>(j - j0)] = first;
+      run_last_[static_cast<std::size_t>(j - j0)] = last;
+    }
+    // A cell is covered when its four corners are inside: its two columns in both runs.
+    for (int j = j0; j <= j1; ++j) {
+      const auto r = static_cast<std::size_t>(j - j0);
+      const int from = std::max(run_first_[r], run_first_[r + 1]);
+      const int to = std::min(run_last_[r], run_last_[r + 1]);
+      for (int i = from; i < to; ++i) {
+        float& cell = depth_[static_cast<std::size_t>(j * kColumns + i)];
+        cell = std::min(cell, far);
+        any_ = true;
       }
     }
   }
 
   std::array<float, kColumns * kRows> depth_{};
+  std::array<int, kRows + 1> run_first_{};  // Triangle's scratch: each grid row's run
+  std::array<int, kRows + 1> run_last_{};
   bool any_{false};
 };
 
