@@ -84,7 +84,7 @@ class OcclusionMap {
       for (std::size_t k = 0; k < 4; ++k) {
         const std::size_t k1 = (k + 1) % 4;
         // The wall cut at the near plane (a wall beside the camera reaching behind it hides
-        // the most), then projected and fanned.
+        // the most), then projected.
         const std::array<Homogeneous, 4> wall{box[k], box[k1], box[k1 + 4], box[k + 4]};
         std::array<Clip, 8> q{};
         std::size_t n = 0;
@@ -101,8 +101,12 @@ class OcclusionMap {
         }
         if (n < 3) continue;
         float far = 0.0f;
-        for (std::size_t i = 0; i < n; ++i) far = std::max(far, static_cast<float>(q[i].w));
-        for (std::size_t i = 1; i + 1 < n; ++i) Triangle(q[0], q[i], q[i + 1], far);
+        std::array<Point, kMaxCorners> corners{};
+        for (std::size_t i = 0; i < n; ++i) {
+          far = std::max(far, static_cast<float>(q[i].w));
+          corners[i] = {ToColumn(q[i].x), ToRow(q[i].y)};
+        }
+        Polygon(corners, n, far);
       }
     }
   }
@@ -185,42 +189,61 @@ class OcclusionMap {
     return static_cast<int>(std::ceil(std::clamp(v, 0.0, cells - 1.0)));
   }
 
-  // Marks the cells lying wholly inside the triangle (in grid units) with `far` if nearer.
-  void Triangle(const Clip& a0, const Clip& b0, const Clip& c0, float far) {
-    const double ax = ToColumn(a0.x), ay = ToRow(a0.y);
-    const double bx = ToColumn(b0.x), by = ToRow(b0.y);
-    const double cx = ToColumn(c0.x), cy = ToRow(c0.y);
-    const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+  struct Point {
+    double x, y;  // grid units: columns, rows
+  };
+  static constexpr std::size_t kMaxCorners = 8;
+
+  // Marks the cells lying wholly inside the convex polygon (corners in grid units, in order
+  // either way round) with `far` if nearer. A whole polygon rather than a fan of triangles:
+  // cells across a fan's inner edges count too.
+  void Polygon(const std::array<Point, kMaxCorners>& p, std::size_t n, float far) {
+    double area = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Point& a = p[k];
+      const Point& b = p[(k + 1) % n];
+      area += a.x * b.y - b.x * a.y;
+    }
     if (std::abs(area) < 1e-9) return;
     const double s = area > 0.0 ? 1.0 : -1.0;
     auto inside = [&](double px, double py) {
-      return s * ((bx - ax) * (py - ay) - (by - ay) * (px - ax)) >= 0.0 &&
-             s * ((cx - bx) * (py - by) - (cy - by) * (px - bx)) >= 0.0 &&
-             s * ((ax - cx) * (py - cy) - (ay - cy) * (px - cx)) >= 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Point& a = p[k];
+        const Point& b = p[(k + 1) % n];
+        if (!(s * ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) >= 0.0)) return false;
+      }
+      return true;
     };
-    const int i0 = Floor(std::min({ax, bx, cx}), kColumns);
-    const int i1 = Ceil(std::max({ax, bx, cx}), kColumns);
-    const int j0 = Floor(std::min({ay, by, cy}), kRows);
-    const int j1 = Ceil(std::max({ay, by, cy}), kRows);
-    // The grid points inside a triangle form one run per grid row. Each row's run is found
-    // from where the row crosses the three edges and then settled with the exact test above
+    double x_min = p[0].x, x_max = p[0].x, y_min = p[0].y, y_max = p[0].y;
+    for (std::size_t k = 1; k < n; ++k) {
+      x_min = std::min(x_min, p[k].x);
+      x_max = std::max(x_max, p[k].x);
+      y_min = std::min(y_min, p[k].y);
+      y_max = std::max(y_max, p[k].y);
+    }
+    const int i0 = Floor(x_min, kColumns);
+    const int i1 = Ceil(x_max, kColumns);
+    const int j0 = Floor(y_min, kRows);
+    const int j1 = Ceil(y_max, kRows);
+    // The grid points inside a convex polygon form one run per grid row. Each row's run is
+    // found from where the row crosses the edges and then settled with the exact test above
     // at its two ends only, so a large face costs its rows, not its cells (the same cells as
     // testing every point: compared map for map on the tests' and the benchmarks' views).
     for (int j = j0; j <= j1 + 1; ++j) {
       const double py = j;
       double lo = i0, hi = i1 + 1;
       bool empty = false;
-      const std::array<std::array<double, 4>, 3> edges{
-          {{ax, ay, bx, by}, {bx, by, cx, cy}, {cx, cy, ax, ay}}};
-      for (const auto& [px0, py0, px1, py1] : edges) {
-        const double c = s * ((px1 - px0) * (py - py0));
-        const double d = s * (py1 - py0);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Point& a = p[k];
+        const Point& b = p[(k + 1) % n];
+        const double c = s * ((b.x - a.x) * (py - a.y));
+        const double d = s * (b.y - a.y);
         if (d == 0.0) {
           empty = empty || c < 0.0;
         } else if (d > 0.0) {
-          hi = std::min(hi, px0 + c / d);
+          hi = std::min(hi, a.x + c / d);
         } else {
-          lo = std::max(lo, px0 + c / d);
+          lo = std::max(lo, a.x + c / d);
         }
       }
       int first = 1, last = 0;  // an empty run
