@@ -26,6 +26,16 @@ using detail::InView;
 using detail::kNearPlane;
 using detail::Mat4;
 
+// True when the eye is behind the plane that all of the range's triangles lie in and face out
+// of (by more than a centimetre, for the panes' rounding), so that back-face culling would
+// drop every one of them after their vertices were shaded.
+bool FacesAway(const CameraView& view, const detail::DrawRange& range) {
+  const std::array<float, 4>& f = range.facing;
+  constexpr double kMargin = 0.01;  // m
+  return (f[0] != 0.0f || f[1] != 0.0f || f[2] != 0.0f) &&
+         f[0] * view.eye.x + f[1] * view.eye.y + f[2] * view.eye.z < f[3] - kMargin;
+}
+
 // Squared distance from the eye to the nearest point of the box, m^2.
 double NearestDistance2(const CameraView& view, const detail::Bounds& b) {
   const double dx = std::max({b.min[0] - view.eye.x, 0.0, view.eye.x - b.max[0]});
@@ -481,7 +491,7 @@ struct CameraRenderer::Impl {
                   double max_distance, const OcclusionMap* hidden = nullptr) {
     visible.clear();
     for (const detail::DrawRange& range : ranges) {
-      if (InView(view, range.bounds, max_distance) &&
+      if (!FacesAway(view, range) && InView(view, range.bounds, max_distance) &&
           (hidden == nullptr || !hidden->Hidden(view, range.bounds))) {
         visible.emplace_back(CentreDistance2(view, range.bounds), &range);
       }

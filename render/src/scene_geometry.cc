@@ -710,6 +710,9 @@ class StaticBuilder {
 
   // One window band per floor and face; some glow at night. An end face (its start or end
   // along the street) has panes only above the neighbour it abuts there (`before`, `after`).
+  // The panes are emitted face by face, so that each face is one draw range that a camera
+  // behind its plane leaves out; which pane is lit is drawn floor by floor as before, so that
+  // the town placed after the windows is unchanged.
   void Windows(const Footprint& footprint, double floors, double before, double after) {
     MeshBuilder& mesh = window_mesh_;
     const Pose2& pose = footprint.pose;
@@ -723,30 +726,49 @@ class StaticBuilder {
                            {hl, hw + 0.03, {-1, 0}, {0, -1}},
                            {hw, hl + 0.03, {0, -1}, {1, 0}},
                            {hw, hl + 0.03, {0, 1}, {-1, 0}}};
+    // 2.4 m bays centred on the face, glazed kBaysPerPane bays a pane.
+    auto bays_of = [](const Face& face) {
+      return static_cast<int>((2.0 * face.along - 1.0) / 2.4);
+    };
+    std::vector<bool> lit;
     for (int floor = 0; floor < static_cast<int>(floors); ++floor) {
-      // Panes as tall as 1.4 m windows in 2.4 m bays would have the same glass (and light at
-      // night): 1.3 m * 1.4 / 2.4.
-      const double z0 = floor * 3.2 + 1.3;
-      const double z1 = z0 + 0.76;
       for (const Face& face : faces) {
-        // 2.4 m bays centred on the face, glazed kBaysPerPane bays a pane.
-        const int bays = static_cast<int>((2.0 * face.along - 1.0) / 2.4);
-        const Vec2 c = face.normal * face.across;
+        const int bays = bays_of(face);
         for (int bay = 0; bay < bays; bay += kBaysPerPane) {
+          const int last = std::min(bay + kBaysPerPane, bays) - 1;
+          lit.push_back(random_.Uniform(0.0, 1.0) < 0.4);
+          // One draw per bay as before.
+          for (int other = bay + 1; other <= last; ++other) (void)random_.Uniform(0.0, 1.0);
+        }
+      }
+    }
+    std::size_t panes_per_floor = 0;
+    for (const Face& face : faces)
+      panes_per_floor += (bays_of(face) + kBaysPerPane - 1) / kBaysPerPane;
+    std::size_t face_first = 0;  // the face's first pane within a floor
+    for (const Face& face : faces) {
+      const int bays = bays_of(face);
+      const double neighbour = face.normal.x > 0.5 ? after : face.normal.x < -0.5 ? before : 0.0;
+      const Vec2 c = face.normal * face.across;
+      for (int floor = 0; floor < static_cast<int>(floors); ++floor) {
+        // Panes as tall as 1.4 m windows in 2.4 m bays would have the same glass (and light at
+        // night): 1.3 m * 1.4 / 2.4.
+        const double z0 = floor * 3.2 + 1.3;
+        const double z1 = z0 + 0.76;
+        if (z0 < neighbour) continue;
+        std::size_t pane = static_cast<std::size_t>(floor) * panes_per_floor + face_first;
+        for (int bay = 0; bay < bays; bay += kBaysPerPane, ++pane) {
           const int last = std::min(bay + kBaysPerPane, bays) - 1;
           const double from = (bay - 0.5 * (bays - 1)) * 2.4 - 0.7;
           const double to = (last - 0.5 * (bays - 1)) * 2.4 + 0.7;
-          const bool lit = random_.Uniform(0.0, 1.0) < 0.4;
-          // One draw per bay as before, so that the town placed after the windows is unchanged.
-          for (int other = bay + 1; other <= last; ++other) (void)random_.Uniform(0.0, 1.0);
-          if (z0 < (face.normal.x > 0.5 ? after : face.normal.x < -0.5 ? before : 0.0)) continue;
           mesh.SetMaterial(kGlass, SemanticClass::kBuilding,
-                           lit ? Shading::kWindow : Shading::kLit);
+                           lit[pane] ? Shading::kWindow : Shading::kLit);
           const Vec2 a = pose.ToWorld(c + face.axis * from);
           const Vec2 b = pose.ToWorld(c + face.axis * to);
           mesh.Quad(P(b, z0), P(a, z0), P(a, z1), P(b, z1));  // wound to face out
         }
       }
+      face_first += static_cast<std::size_t>((bays + kBaysPerPane - 1) / kBaysPerPane);
     }
   }
 
@@ -1082,13 +1104,19 @@ class StaticBuilder {
         scene.vertices.push_back(vertex);
       }
       scene.buildings.push_back(building);
-      if (b.windows_count == 0) continue;
-      DrawRange windows{scene.vertices.size(), b.windows_count, {}};
-      for (std::size_t i = b.windows_first; i < b.windows_first + b.windows_count; ++i) {
-        windows.bounds.Add(panes[i].x, panes[i].y, panes[i].z);
-        scene.vertices.push_back(panes[i]);
+      // Its windows, a range per face (the panes of a face share their normal and plane).
+      const std::size_t end = b.windows_first + b.windows_count;
+      for (std::size_t i = b.windows_first; i < end;) {
+        const Vertex& v = panes[i];
+        DrawRange windows{scene.vertices.size(), 0, {}};
+        windows.facing = {v.nx, v.ny, v.nz, v.nx * v.x + v.ny * v.y + v.nz * v.z};
+        for (; i < end && panes[i].nx == v.nx && panes[i].ny == v.ny && panes[i].nz == v.nz; ++i) {
+          windows.bounds.Add(panes[i].x, panes[i].y, panes[i].z);
+          scene.vertices.push_back(panes[i]);
+          ++windows.count;
+        }
+        scene.detail_tiles.push_back(windows);
       }
-      scene.detail_tiles.push_back(windows);
     }
     for (const auto& [key, vertices] : buckets) {
       if (key.layer != kLight) continue;

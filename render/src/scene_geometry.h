@@ -115,6 +115,10 @@ struct DrawRange {
   /// Detail::kSmall, so that leaving them out keeps the rest contiguous.
   std::size_t thin{0};
   std::size_t small{0};
+  /// A plane (unit normal x, y, z, then offset, m) that every triangle of the range lies in
+  /// and faces out of: the range is seen only from where normal . eye > offset. A zero normal:
+  /// from anywhere.
+  std::array<float, 4> facing{0.0f, 0.0f, 0.0f, 0.0f};
 };
 
 /// Winds every triangle of vertices[first, end) counter-clockwise seen from the side its
