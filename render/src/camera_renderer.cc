@@ -64,6 +64,11 @@ class OcclusionMap {
   void Build(const CameraView& view, const std::vector<detail::Occluder>& occluders) {
     depth_.fill(std::numeric_limits<float>::infinity());
     any_ = false;
+    Add(view, occluders);
+  }
+
+  // Adds more occluders to the map Build made.
+  void Add(const CameraView& view, const std::vector<detail::Occluder>& occluders) {
     const double range2 = kOccluderRange * kOccluderRange;
     for (const detail::Occluder& o : occluders) {
       const double cx =
@@ -84,7 +89,7 @@ class OcclusionMap {
       // The box's eight corners in clip space, each projected once (not once per wall).
       std::array<Homogeneous, 8> box{};
       for (std::size_t k = 0; k < 4; ++k) {
-        box[k] = ToClip(view, o.corners[k][0], o.corners[k][1], 0.0);
+        box[k] = ToClip(view, o.corners[k][0], o.corners[k][1], o.base);
         box[k + 4] = ToClip(view, o.corners[k][0], o.corners[k][1], o.height);
       }
       // A box wholly beyond one side of the frustum covers no cell (every point of its walls,
@@ -558,6 +563,7 @@ struct CameraRenderer::Impl {
     const OcclusionMap* hidden = nullptr;
     if (options.occlusion_culling) {
       occlusion.Build(view, scene.occluders);
+      occlusion.Add(view, dynamic.occluders);
       hidden = &occlusion;
     }
     glBindVertexArray(dynamic_buffer.vao);

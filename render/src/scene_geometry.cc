@@ -1186,8 +1186,25 @@ void Beacons(MeshBuilder& mesh, const Pose2& pose, double x, double width, doubl
   mesh.LocalBox(pose, x, -0.25 * width, 0.25, 0.4, top, top + 0.16);
 }
 
+// A vehicle's solid box (centred `cx` ahead of the pose, `length` x `width`, from `z0` to
+// `z1`) as an occluder, when `out` is given.
+void BodyOccluder(std::vector<Occluder>* out, const Pose2& pose, double cx, double length,
+                  double width, double z0, double z1) {
+  if (out == nullptr) return;
+  Occluder occluder;
+  occluder.base = static_cast<float>(z0);
+  occluder.height = static_cast<float>(z1);
+  const double hl = 0.5 * length, hw = 0.5 * width;
+  const Vec2 local[4] = {{cx - hl, -hw}, {cx + hl, -hw}, {cx + hl, hw}, {cx - hl, hw}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Vec2 w = pose.ToWorld(local[k]);
+    occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
+  }
+  out->push_back(occluder);
+}
+
 void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint64_t frame,
-         bool beacons) {
+         bool beacons, std::vector<Occluder>* occluders) {
   // An open door is part of the footprint: the body is the rest, shifted away from it.
   const double door = actor.door != DoorSide::kNone ? std::max(actor.door_extent, 0.0) : 0.0;
   const double side = actor.door == DoorSide::kLeft ? 1.0 : -1.0;
@@ -1206,6 +1223,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
   }
   mesh.SetMaterial(paint, cls);
   mesh.LocalBox(pose, 0.0, 0.0, l, w - 0.04, 0.28, 0.98 * k);
+  BodyOccluder(occluders, pose, 0.0, l, w - 0.04, 0.28, 0.98 * k);
   mesh.SetMaterial(kGlass, cls);
   const double cabin = actor.subtype == ActorSubtype::kVan ? 0.75 : 0.5;
   mesh.LocalBox(pose, -0.06 * l, 0.0, cabin * l, w - 0.18, 0.98 * k, 1.40 * k);
@@ -1233,7 +1251,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
 }
 
 void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint64_t frame,
-                  bool beacons) {
+                  bool beacons, std::vector<Occluder>* occluders) {
   const Pose2& pose = actor.pose;
   const double l = actor.length;
   const double w = actor.width;
@@ -1248,15 +1266,18 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint
   if (bus) {
     mesh.SetMaterial(paint, cls);
     mesh.LocalBox(pose, 0.0, 0.0, l, w, 0.35, 3.1);
+    BodyOccluder(occluders, pose, 0.0, l, w, 0.35, 3.1);
     mesh.SetMaterial(kGlass, cls, Shading::kWindow);
     mesh.LocalBox(pose, 0.1, 0.0, l - 0.4, w + 0.04, 1.5, 2.5);
   } else {
     mesh.SetMaterial(paint, cls);
     mesh.LocalBox(pose, 0.5 * l - 1.15, 0.0, 2.3, w, 0.5, 2.8);
+    BodyOccluder(occluders, pose, 0.5 * l - 1.15, 2.3, w, 0.5, 2.8);
     mesh.SetMaterial(kGlass, cls);
     mesh.LocalBox(pose, 0.5 * l - 0.6, 0.0, 1.24, w + 0.02, 1.7, 2.6);
     mesh.SetMaterial({210, 210, 205}, cls);
     mesh.LocalBox(pose, -1.2, 0.0, l - 2.5, w, 0.9, 3.6);
+    BodyOccluder(occluders, pose, -1.2, l - 2.5, w, 0.9, 3.6);
   }
   if (beacons) Beacons(mesh, pose, 0.5 * l - 1.15, w, bus ? 3.1 : 2.8, cls, frame);
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
@@ -1302,14 +1323,15 @@ void Bicycle(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls) {
 }
 
 // Vehicles by subtype; plain kCar (the default) by size, for sources that give no subtype.
-void Vehicle(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
+void Vehicle(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame,
+             std::vector<Occluder>* occluders) {
   const bool beacons = actor.subtype == ActorSubtype::kEmergency && actor.lights_on;
   switch (actor.subtype) {
     case ActorSubtype::kBus:
-      LargeVehicle(mesh, actor, true, frame, beacons);
+      LargeVehicle(mesh, actor, true, frame, beacons, occluders);
       return;
     case ActorSubtype::kTruck:
-      LargeVehicle(mesh, actor, false, frame, beacons);
+      LargeVehicle(mesh, actor, false, frame, beacons, occluders);
       return;
     case ActorSubtype::kBicycle:
       Bicycle(mesh, actor, SemanticClass::kBicycle);
@@ -1319,25 +1341,25 @@ void Vehicle(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
       return;
     case ActorSubtype::kEmergency:
       if (actor.length >= 7.0) {
-        LargeVehicle(mesh, actor, false, frame, beacons);
+        LargeVehicle(mesh, actor, false, frame, beacons, occluders);
       } else {
-        Car(mesh, actor, SemanticClass::kCar, frame, beacons);
+        Car(mesh, actor, SemanticClass::kCar, frame, beacons, occluders);
       }
       return;
     case ActorSubtype::kVan:
-      Car(mesh, actor, SemanticClass::kCar, frame, false);
+      Car(mesh, actor, SemanticClass::kCar, frame, false, occluders);
       return;
     default:
       break;
   }
   if (actor.length >= 10.0) {
-    LargeVehicle(mesh, actor, true, frame, false);
+    LargeVehicle(mesh, actor, true, frame, false, occluders);
   } else if (actor.length >= 7.0) {
-    LargeVehicle(mesh, actor, false, frame, false);
+    LargeVehicle(mesh, actor, false, frame, false, occluders);
   } else if (actor.length < 2.5) {
     Bicycle(mesh, actor, SemanticClass::kBicycle);
   } else {
-    Car(mesh, actor, SemanticClass::kCar, frame, false);
+    Car(mesh, actor, SemanticClass::kCar, frame, false, occluders);
   }
 }
 
@@ -1387,7 +1409,8 @@ void Sign(MeshBuilder& mesh, const Pose2& pose, bool stop) {
   (void)n;
 }
 
-void StaticActor(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
+void StaticActor(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame,
+                 std::vector<Occluder>* occluders) {
   switch (actor.subtype) {
     case ActorSubtype::kCone:
       Cone(mesh, actor.pose, std::clamp(actor.height, 0.3, 1.2));
@@ -1401,7 +1424,7 @@ void StaticActor(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame)
     case ActorSubtype::kParkedCar: {
       ActorView parked = actor;
       parked.velocity = {};
-      Car(mesh, parked, SemanticClass::kCar, frame, false);
+      Car(mesh, parked, SemanticClass::kCar, frame, false, occluders);
       return;
     }
     case ActorSubtype::kAccident:
@@ -1677,17 +1700,18 @@ void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out) {
   mesh.vertices().swap(out.vertices);
   mesh.Clear();
   out.objects.clear();
+  out.occluders.clear();
   for (const ActorView& actor : snapshot.actors) {
     const std::size_t first = mesh.vertices().size();
     switch (actor.kind) {
       case ActorKind::kVehicle:
-        Vehicle(mesh, actor, snapshot.frame);
+        Vehicle(mesh, actor, snapshot.frame, &out.occluders);
         break;
       case ActorKind::kPedestrian:
         Person(mesh, actor.pose, actor.id, SemanticClass::kPedestrian, 0.0);
         break;
       case ActorKind::kStatic:
-        StaticActor(mesh, actor, snapshot.frame);
+        StaticActor(mesh, actor, snapshot.frame, &out.occluders);
         break;
     }
     CloseRange(out, mesh, first);

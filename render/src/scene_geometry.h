@@ -125,11 +125,12 @@ struct DrawRange {
 /// normal points to, so that back faces can be culled (GL_CULL_FACE).
 void OrientTriangles(std::vector<Vertex>& vertices, std::size_t first, std::size_t end);
 
-/// A building's main box, as an occluder: footprint corners counter-clockwise (seen from
-/// above), from z = 0 to `height`.
+/// A solid box, as an occluder (a building's main box, a vehicle's body): footprint corners
+/// counter-clockwise (seen from above), from z = `base` to `height`.
 struct Occluder {
   std::array<std::array<float, 2>, 4> corners{};
   float height{0.0f};
+  float base{0.0f};  ///< m; a vehicle's body stands on its wheels
 };
 
 /// The town, built once: vertices grouped into square tiles, each one draw range.
@@ -156,6 +157,9 @@ struct DynamicScene {
   DrawRange rain;  ///< Not in `objects`.
   /// Headlight pools (kLightPool) of the ego and the vehicles, only at night; not in `objects`.
   std::vector<DrawRange> lights;
+  /// The solid bodies of the vehicles (a car's lower body, a bus's or truck's boxes), which
+  /// hide what is behind them like the buildings do.
+  std::vector<Occluder> occluders;
 };
 void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out);
 
