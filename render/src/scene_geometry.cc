@@ -1227,6 +1227,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
   mesh.SetMaterial(kGlass, cls);
   const double cabin = actor.subtype == ActorSubtype::kVan ? 0.75 : 0.5;
   mesh.LocalBox(pose, -0.06 * l, 0.0, cabin * l, w - 0.18, 0.98 * k, 1.40 * k);
+  BodyOccluder(occluders, pose, -0.06 * l, cabin * l, w - 0.18, 0.98 * k, 1.40 * k);
   mesh.SetMaterial(paint, cls);
   mesh.LocalBox(pose, -0.07 * l, 0.0, (cabin - 0.06) * l, w - 0.22, 1.40 * k, 1.48 * k);
   if (door > 0.0) {
