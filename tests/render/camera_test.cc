@@ -557,6 +557,33 @@ TEST(Camera, OcclusionCullingChangesNoPixelAndDrawsLess) {
   }
 }
 
+// A vehicle's body is an occluder too: a car in the same lane behind a bus is in view but not
+// drawn, and the pictures are those of drawing everything.
+TEST(Camera, ABusHidesTheCarBehindIt) {
+  SceneSnapshot bus_only = EgoNorthbound(100.0);
+  ActorView bus = Car(5, {205.25, 112.0}, kHalfPi);  // its rear 6 m ahead of the ego
+  bus.length = 12.0;
+  bus.width = 2.5;
+  bus_only.actors.push_back(bus);
+  SceneSnapshot bus_and_car = bus_only;
+  bus_and_car.actors.push_back(Car(1, {205.25, 130.0}, kHalfPi));
+  CameraRenderer everything(Town(), {.occlusion_culling = false});
+  const std::vector<CameraSpec> rig = SmallRig();
+  everything.Render(bus_only, rig);
+  const std::size_t all_bus = everything.drawn_triangle_count();
+  const std::vector<CameraImage> all = everything.Render(bus_and_car, rig);
+  EXPECT_GT(everything.drawn_triangle_count(), all_bus);  // the car is in view
+  Renderer().Render(bus_only, rig);
+  const std::size_t culled_bus = Renderer().drawn_triangle_count();
+  const std::vector<CameraImage> culled = Renderer().Render(bus_and_car, rig);
+  EXPECT_EQ(Renderer().drawn_triangle_count(), culled_bus);  // but hidden
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_TRUE(culled[i].bgra == all[i].bgra) << all[i].id;
+    EXPECT_TRUE(culled[i].semantic == all[i].semantic) << all[i].id;
+    EXPECT_TRUE(culled[i].depth == all[i].depth) << all[i].id;
+  }
+}
+
 TEST(Camera, WritesTheSamplePictureSet) {
   const SceneSnapshot noon = BusyStreet(*Bench2DriveWeather(0));
   MaybeWriteSamples("noon", noon, Renderer().Render(noon, SmallRig()));
