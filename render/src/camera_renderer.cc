@@ -96,8 +96,18 @@ class OcclusionMap {
       // cut at the near plane or not, lies beyond that side too): most boxes in range are
       // outside a camera's field of view.
       if (OutsideFrustum(box)) continue;
+      // Boxes have no bottom face: from below one, a back wall is seen from inside, culled,
+      // through the open bottom, so it hides nothing; only the walls facing the eye count.
+      const bool below = view.eye.z < o.base;
       for (std::size_t k = 0; k < 4; ++k) {
         const std::size_t k1 = (k + 1) % 4;
+        if (below) {
+          const auto& a = o.corners[k];
+          const auto& b = o.corners[k1];
+          if ((view.eye.x - a[0]) * (b[1] - a[1]) - (view.eye.y - a[1]) * (b[0] - a[0]) <= 0.0) {
+            continue;
+          }
+        }
         // The wall cut at the near plane (a wall beside the camera reaching behind it hides
         // the most), then projected.
         const std::array<Homogeneous, 4> wall{box[k], box[k1], box[k1 + 4], box[k + 4]};
