@@ -26,6 +26,16 @@ using detail::InView;
 using detail::kNearPlane;
 using detail::Mat4;
 
+// True when the eye is behind the plane that all of the range's triangles lie in and face out
+// of (by more than a centimetre, for the panes' rounding), so that back-face culling would
+// drop every one of them after their vertices were shaded.
+bool FacesAway(const CameraView& view, const detail::DrawRange& range) {
+  const std::array<float, 4>& f = range.facing;
+  constexpr double kMargin = 0.01;  // m
+  return (f[0] != 0.0f || f[1] != 0.0f || f[2] != 0.0f) &&
+         f[0] * view.eye.x + f[1] * view.eye.y + f[2] * view.eye.z < f[3] - kMargin;
+}
+
 // Squared distance from the eye to the nearest point of the box, m^2.
 double NearestDistance2(const CameraView& view, const detail::Bounds& b) {
   const double dx = std::max({b.min[0] - view.eye.x, 0.0, view.eye.x - b.max[0]});
@@ -54,6 +64,11 @@ class OcclusionMap {
   void Build(const CameraView& view, const std::vector<detail::Occluder>& occluders) {
     depth_.fill(std::numeric_limits<float>::infinity());
     any_ = false;
+    Add(view, occluders);
+  }
+
+  // Adds more occluders to the map Build made.
+  void Add(const CameraView& view, const std::vector<detail::Occluder>& occluders) {
     const double range2 = kOccluderRange * kOccluderRange;
     for (const detail::Occluder& o : occluders) {
       const double cx =
@@ -71,14 +86,31 @@ class OcclusionMap {
         inside = (view.eye.x - a[0]) * (b[1] - a[1]) - (view.eye.y - a[1]) * (b[0] - a[0]) <= 0.0;
       }
       if (inside) continue;
+      // The box's eight corners in clip space, each projected once (not once per wall).
+      std::array<Homogeneous, 8> box{};
       for (std::size_t k = 0; k < 4; ++k) {
-        const auto& a = o.corners[k];
-        const auto& b = o.corners[(k + 1) % 4];
+        box[k] = ToClip(view, o.corners[k][0], o.corners[k][1], o.base);
+        box[k + 4] = ToClip(view, o.corners[k][0], o.corners[k][1], o.height);
+      }
+      // A box wholly beyond one side of the frustum covers no cell (every point of its walls,
+      // cut at the near plane or not, lies beyond that side too): most boxes in range are
+      // outside a camera's field of view.
+      if (OutsideFrustum(box)) continue;
+      // Boxes have no bottom face: from below one, a back wall is seen from inside, culled,
+      // through the open bottom, so it hides nothing; only the walls facing the eye count.
+      const bool below = view.eye.z < o.base;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const std::size_t k1 = (k + 1) % 4;
+        if (below) {
+          const auto& a = o.corners[k];
+          const auto& b = o.corners[k1];
+          if ((view.eye.x - a[0]) * (b[1] - a[1]) - (view.eye.y - a[1]) * (b[0] - a[0]) <= 0.0) {
+            continue;
+          }
+        }
         // The wall cut at the near plane (a wall beside the camera reaching behind it hides
-        // the most), then projected and fanned.
-        const std::array<Homogeneous, 4> wall{
-            ToClip(view, a[0], a[1], 0.0), ToClip(view, b[0], b[1], 0.0),
-            ToClip(view, b[0], b[1], o.height), ToClip(view, a[0], a[1], o.height)};
+        // the most), then projected.
+        const std::array<Homogeneous, 4> wall{box[k], box[k1], box[k1 + 4], box[k + 4]};
         std::array<Clip, 8> q{};
         std::size_t n = 0;
         for (std::size_t i = 0; i < 4; ++i) {
@@ -94,8 +126,12 @@ class OcclusionMap {
         }
         if (n < 3) continue;
         float far = 0.0f;
-        for (std::size_t i = 0; i < n; ++i) far = std::max(far, static_cast<float>(q[i].w));
-        for (std::size_t i = 1; i + 1 < n; ++i) Triangle(q[0], q[i], q[i + 1], far);
+        std::array<Point, kMaxCorners> corners{};
+        for (std::size_t i = 0; i < n; ++i) {
+          far = std::max(far, static_cast<float>(q[i].w));
+          corners[i] = {ToColumn(q[i].x), ToRow(q[i].y)};
+        }
+        Polygon(corners, n, far);
       }
     }
   }
@@ -145,6 +181,20 @@ class OcclusionMap {
     return {m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
             m[12] * x + m[13] * y + m[14] * z + m[15]};
   }
+  // True when all the points lie beyond one of the frustum's four sides or behind the plane
+  // where walls are cut (clip-space tests, linear in the points, so they hold for every point
+  // between them too).
+  static bool OutsideFrustum(const std::array<Homogeneous, 8>& points) {
+    bool left = true, right = true, below = true, above = true, behind = true;
+    for (const Homogeneous& p : points) {
+      left = left && p.x < -p.w;
+      right = right && p.x > p.w;
+      below = below && p.y < -p.w;
+      above = above && p.y > p.w;
+      behind = behind && p.w <= kMinW;
+    }
+    return left || right || below || above || behind;
+  }
   static Clip Project(const CameraView& view, double x, double y, double z) {
     const Mat4& m = view.view_projection;
     const double cx = m[0] * x + m[1] * y + m[2] * z + m[3];
@@ -164,35 +214,100 @@ class OcclusionMap {
     return static_cast<int>(std::ceil(std::clamp(v, 0.0, cells - 1.0)));
   }
 
-  // Marks the cells lying wholly inside the triangle (in grid units) with `far` if nearer.
-  void Triangle(const Clip& a0, const Clip& b0, const Clip& c0, float far) {
-    const double ax = ToColumn(a0.x), ay = ToRow(a0.y);
-    const double bx = ToColumn(b0.x), by = ToRow(b0.y);
-    const double cx = ToColumn(c0.x), cy = ToRow(c0.y);
-    const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+  struct Point {
+    double x, y;  // grid units: columns, rows
+  };
+  static constexpr std::size_t kMaxCorners = 8;
+
+  // Marks the cells lying wholly inside the convex polygon (corners in grid units, in order
+  // either way round) with `far` if nearer. A whole polygon rather than a fan of triangles:
+  // cells across a fan's inner edges count too.
+  void Polygon(const std::array<Point, kMaxCorners>& p, std::size_t n, float far) {
+    double area = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Point& a = p[k];
+      const Point& b = p[(k + 1) % n];
+      area += a.x * b.y - b.x * a.y;
+    }
     if (std::abs(area) < 1e-9) return;
     const double s = area > 0.0 ? 1.0 : -1.0;
     auto inside = [&](double px, double py) {
-      return s * ((bx - ax) * (py - ay) - (by - ay) * (px - ax)) >= 0.0 &&
-             s * ((cx - bx) * (py - by) - (cy - by) * (px - bx)) >= 0.0 &&
-             s * ((ax - cx) * (py - cy) - (ay - cy) * (px - cx)) >= 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Point& a = p[k];
+        const Point& b = p[(k + 1) % n];
+        if (!(s * ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) >= 0.0)) return false;
+      }
+      return true;
     };
-    const int i0 = Floor(std::min({ax, bx, cx}), kColumns);
-    const int i1 = Ceil(std::max({ax, bx, cx}), kColumns);
-    const int j0 = Floor(std::min({ay, by, cy}), kRows);
-    const int j1 = Ceil(std::max({ay, by, cy}), kRows);
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        if (inside(i, j) && inside(i + 1, j) && inside(i, j + 1) && inside(i + 1, j + 1)) {
-          float& cell = depth_[static_cast<std::size_t>(j * kColumns + i)];
-          cell = std::min(cell, far);
-          any_ = true;
+    double x_min = p[0].x, x_max = p[0].x, y_min = p[0].y, y_max = p[0].y;
+    for (std::size_t k = 1; k < n; ++k) {
+      x_min = std::min(x_min, p[k].x);
+      x_max = std::max(x_max, p[k].x);
+      y_min = std::min(y_min, p[k].y);
+      y_max = std::max(y_max, p[k].y);
+    }
+    const int i0 = Floor(x_min, kColumns);
+    const int i1 = Ceil(x_max, kColumns);
+    const int j0 = Floor(y_min, kRows);
+    const int j1 = Ceil(y_max, kRows);
+    // The grid points inside a convex polygon form one run per grid row. Each row's run is
+    // found from where the row crosses the edges and then settled with the exact test above
+    // at its two ends only, so a large face costs its rows, not its cells (the same cells as
+    // testing every point: compared map for map on the tests' and the benchmarks' views).
+    for (int j = j0; j <= j1 + 1; ++j) {
+      const double py = j;
+      double lo = i0, hi = i1 + 1;
+      bool empty = false;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Point& a = p[k];
+        const Point& b = p[(k + 1) % n];
+        const double c = s * ((b.x - a.x) * (py - a.y));
+        const double d = s * (b.y - a.y);
+        if (d == 0.0) {
+          empty = empty || c < 0.0;
+        } else if (d > 0.0) {
+          hi = std::min(hi, a.x + c / d);
+        } else {
+          lo = std::max(lo, a.x + c / d);
         }
+      }
+      int first = 1, last = 0;  // an empty run
+      if (!empty && lo <= hi + 2.0) {
+        first = static_cast<int>(std::ceil(std::clamp(lo, i0 - 1.0, i1 + 2.0)));
+        last = static_cast<int>(std::floor(std::clamp(hi, i0 - 1.0, i1 + 2.0)));
+        first = std::clamp(first, i0, i1 + 1);
+        last = std::clamp(last, i0, i1 + 1);
+        while (first > i0 && inside(first - 1, py)) --first;
+        const int stop = std::min(std::max(last, first) + 2, i1 + 1);
+        while (first <= stop && !inside(first, py)) ++first;
+        if (first > stop) {
+          first = 1;
+          last = 0;
+        } else {
+          last = std::max(last, first);
+          while (last < i1 + 1 && inside(last + 1, py)) ++last;
+          while (last > first && !inside(last, py)) --last;
+        }
+      }
+      run_first_[static_cast<std::size_t>(j - j0)] = first;
+      run_last_[static_cast<std::size_t>(j - j0)] = last;
+    }
+    // A cell is covered when its four corners are inside: its two columns in both runs.
+    for (int j = j0; j <= j1; ++j) {
+      const auto r = static_cast<std::size_t>(j - j0);
+      const int from = std::max(run_first_[r], run_first_[r + 1]);
+      const int to = std::min(run_last_[r], run_last_[r + 1]);
+      for (int i = from; i < to; ++i) {
+        float& cell = depth_[static_cast<std::size_t>(j * kColumns + i)];
+        cell = std::min(cell, far);
+        any_ = true;
       }
     }
   }
 
   std::array<float, kColumns * kRows> depth_{};
+  std::array<int, kRows + 1> run_first_{};  // Triangle's scratch: each grid row's run
+  std::array<int, kRows + 1> run_last_{};
   bool any_{false};
 };
 
@@ -391,7 +506,7 @@ struct CameraRenderer::Impl {
                   double max_distance, const OcclusionMap* hidden = nullptr) {
     visible.clear();
     for (const detail::DrawRange& range : ranges) {
-      if (InView(view, range.bounds, max_distance) &&
+      if (!FacesAway(view, range) && InView(view, range.bounds, max_distance) &&
           (hidden == nullptr || !hidden->Hidden(view, range.bounds))) {
         visible.emplace_back(CentreDistance2(view, range.bounds), &range);
       }
@@ -458,6 +573,7 @@ struct CameraRenderer::Impl {
     const OcclusionMap* hidden = nullptr;
     if (options.occlusion_culling) {
       occlusion.Build(view, scene.occluders);
+      occlusion.Add(view, dynamic.occluders);
       hidden = &occlusion;
     }
     glBindVertexArray(dynamic_buffer.vao);

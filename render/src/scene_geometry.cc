@@ -710,6 +710,9 @@ class StaticBuilder {
 
   // One window band per floor and face; some glow at night. An end face (its start or end
   // along the street) has panes only above the neighbour it abuts there (`before`, `after`).
+  // The panes are emitted face by face, so that each face is one draw range that a camera
+  // behind its plane leaves out; which pane is lit is drawn floor by floor as before, so that
+  // the town placed after the windows is unchanged.
   void Windows(const Footprint& footprint, double floors, double before, double after) {
     MeshBuilder& mesh = window_mesh_;
     const Pose2& pose = footprint.pose;
@@ -723,30 +726,49 @@ class StaticBuilder {
                            {hl, hw + 0.03, {-1, 0}, {0, -1}},
                            {hw, hl + 0.03, {0, -1}, {1, 0}},
                            {hw, hl + 0.03, {0, 1}, {-1, 0}}};
+    // 2.4 m bays centred on the face, glazed kBaysPerPane bays a pane.
+    auto bays_of = [](const Face& face) {
+      return static_cast<int>((2.0 * face.along - 1.0) / 2.4);
+    };
+    std::vector<bool> lit;
     for (int floor = 0; floor < static_cast<int>(floors); ++floor) {
-      // Panes as tall as 1.4 m windows in 2.4 m bays would have the same glass (and light at
-      // night): 1.3 m * 1.4 / 2.4.
-      const double z0 = floor * 3.2 + 1.3;
-      const double z1 = z0 + 0.76;
       for (const Face& face : faces) {
-        // 2.4 m bays centred on the face, glazed kBaysPerPane bays a pane.
-        const int bays = static_cast<int>((2.0 * face.along - 1.0) / 2.4);
-        const Vec2 c = face.normal * face.across;
+        const int bays = bays_of(face);
         for (int bay = 0; bay < bays; bay += kBaysPerPane) {
+          const int last = std::min(bay + kBaysPerPane, bays) - 1;
+          lit.push_back(random_.Uniform(0.0, 1.0) < 0.4);
+          // One draw per bay as before.
+          for (int other = bay + 1; other <= last; ++other) (void)random_.Uniform(0.0, 1.0);
+        }
+      }
+    }
+    std::size_t panes_per_floor = 0;
+    for (const Face& face : faces)
+      panes_per_floor += (bays_of(face) + kBaysPerPane - 1) / kBaysPerPane;
+    std::size_t face_first = 0;  // the face's first pane within a floor
+    for (const Face& face : faces) {
+      const int bays = bays_of(face);
+      const double neighbour = face.normal.x > 0.5 ? after : face.normal.x < -0.5 ? before : 0.0;
+      const Vec2 c = face.normal * face.across;
+      for (int floor = 0; floor < static_cast<int>(floors); ++floor) {
+        // Panes as tall as 1.4 m windows in 2.4 m bays would have the same glass (and light at
+        // night): 1.3 m * 1.4 / 2.4.
+        const double z0 = floor * 3.2 + 1.3;
+        const double z1 = z0 + 0.76;
+        if (z0 < neighbour) continue;
+        std::size_t pane = static_cast<std::size_t>(floor) * panes_per_floor + face_first;
+        for (int bay = 0; bay < bays; bay += kBaysPerPane, ++pane) {
           const int last = std::min(bay + kBaysPerPane, bays) - 1;
           const double from = (bay - 0.5 * (bays - 1)) * 2.4 - 0.7;
           const double to = (last - 0.5 * (bays - 1)) * 2.4 + 0.7;
-          const bool lit = random_.Uniform(0.0, 1.0) < 0.4;
-          // One draw per bay as before, so that the town placed after the windows is unchanged.
-          for (int other = bay + 1; other <= last; ++other) (void)random_.Uniform(0.0, 1.0);
-          if (z0 < (face.normal.x > 0.5 ? after : face.normal.x < -0.5 ? before : 0.0)) continue;
           mesh.SetMaterial(kGlass, SemanticClass::kBuilding,
-                           lit ? Shading::kWindow : Shading::kLit);
+                           lit[pane] ? Shading::kWindow : Shading::kLit);
           const Vec2 a = pose.ToWorld(c + face.axis * from);
           const Vec2 b = pose.ToWorld(c + face.axis * to);
           mesh.Quad(P(b, z0), P(a, z0), P(a, z1), P(b, z1));  // wound to face out
         }
       }
+      face_first += static_cast<std::size_t>((bays + kBaysPerPane - 1) / kBaysPerPane);
     }
   }
 
@@ -1082,13 +1104,19 @@ class StaticBuilder {
         scene.vertices.push_back(vertex);
       }
       scene.buildings.push_back(building);
-      if (b.windows_count == 0) continue;
-      DrawRange windows{scene.vertices.size(), b.windows_count, {}};
-      for (std::size_t i = b.windows_first; i < b.windows_first + b.windows_count; ++i) {
-        windows.bounds.Add(panes[i].x, panes[i].y, panes[i].z);
-        scene.vertices.push_back(panes[i]);
+      // Its windows, a range per face (the panes of a face share their normal and plane).
+      const std::size_t end = b.windows_first + b.windows_count;
+      for (std::size_t i = b.windows_first; i < end;) {
+        const Vertex& v = panes[i];
+        DrawRange windows{scene.vertices.size(), 0, {}};
+        windows.facing = {v.nx, v.ny, v.nz, v.nx * v.x + v.ny * v.y + v.nz * v.z};
+        for (; i < end && panes[i].nx == v.nx && panes[i].ny == v.ny && panes[i].nz == v.nz; ++i) {
+          windows.bounds.Add(panes[i].x, panes[i].y, panes[i].z);
+          scene.vertices.push_back(panes[i]);
+          ++windows.count;
+        }
+        scene.detail_tiles.push_back(windows);
       }
-      scene.detail_tiles.push_back(windows);
     }
     for (const auto& [key, vertices] : buckets) {
       if (key.layer != kLight) continue;
@@ -1158,8 +1186,25 @@ void Beacons(MeshBuilder& mesh, const Pose2& pose, double x, double width, doubl
   mesh.LocalBox(pose, x, -0.25 * width, 0.25, 0.4, top, top + 0.16);
 }
 
+// A vehicle's solid box (centred `cx` ahead of the pose, `length` x `width`, from `z0` to
+// `z1`) as an occluder, when `out` is given.
+void BodyOccluder(std::vector<Occluder>* out, const Pose2& pose, double cx, double length,
+                  double width, double z0, double z1) {
+  if (out == nullptr) return;
+  Occluder occluder;
+  occluder.base = static_cast<float>(z0);
+  occluder.height = static_cast<float>(z1);
+  const double hl = 0.5 * length, hw = 0.5 * width;
+  const Vec2 local[4] = {{cx - hl, -hw}, {cx + hl, -hw}, {cx + hl, hw}, {cx - hl, hw}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Vec2 w = pose.ToWorld(local[k]);
+    occluder.corners[k] = {static_cast<float>(w.x), static_cast<float>(w.y)};
+  }
+  out->push_back(occluder);
+}
+
 void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint64_t frame,
-         bool beacons) {
+         bool beacons, std::vector<Occluder>* occluders) {
   // An open door is part of the footprint: the body is the rest, shifted away from it.
   const double door = actor.door != DoorSide::kNone ? std::max(actor.door_extent, 0.0) : 0.0;
   const double side = actor.door == DoorSide::kLeft ? 1.0 : -1.0;
@@ -1178,9 +1223,11 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
   }
   mesh.SetMaterial(paint, cls);
   mesh.LocalBox(pose, 0.0, 0.0, l, w - 0.04, 0.28, 0.98 * k);
+  BodyOccluder(occluders, pose, 0.0, l, w - 0.04, 0.28, 0.98 * k);
   mesh.SetMaterial(kGlass, cls);
   const double cabin = actor.subtype == ActorSubtype::kVan ? 0.75 : 0.5;
   mesh.LocalBox(pose, -0.06 * l, 0.0, cabin * l, w - 0.18, 0.98 * k, 1.40 * k);
+  BodyOccluder(occluders, pose, -0.06 * l, cabin * l, w - 0.18, 0.98 * k, 1.40 * k);
   mesh.SetMaterial(paint, cls);
   mesh.LocalBox(pose, -0.07 * l, 0.0, (cabin - 0.06) * l, w - 0.22, 1.40 * k, 1.48 * k);
   if (door > 0.0) {
@@ -1205,7 +1252,7 @@ void Car(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls, std::uint
 }
 
 void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint64_t frame,
-                  bool beacons) {
+                  bool beacons, std::vector<Occluder>* occluders) {
   const Pose2& pose = actor.pose;
   const double l = actor.length;
   const double w = actor.width;
@@ -1220,15 +1267,18 @@ void LargeVehicle(MeshBuilder& mesh, const ActorView& actor, bool bus, std::uint
   if (bus) {
     mesh.SetMaterial(paint, cls);
     mesh.LocalBox(pose, 0.0, 0.0, l, w, 0.35, 3.1);
+    BodyOccluder(occluders, pose, 0.0, l, w, 0.35, 3.1);
     mesh.SetMaterial(kGlass, cls, Shading::kWindow);
     mesh.LocalBox(pose, 0.1, 0.0, l - 0.4, w + 0.04, 1.5, 2.5);
   } else {
     mesh.SetMaterial(paint, cls);
     mesh.LocalBox(pose, 0.5 * l - 1.15, 0.0, 2.3, w, 0.5, 2.8);
+    BodyOccluder(occluders, pose, 0.5 * l - 1.15, 2.3, w, 0.5, 2.8);
     mesh.SetMaterial(kGlass, cls);
     mesh.LocalBox(pose, 0.5 * l - 0.6, 0.0, 1.24, w + 0.02, 1.7, 2.6);
     mesh.SetMaterial({210, 210, 205}, cls);
     mesh.LocalBox(pose, -1.2, 0.0, l - 2.5, w, 0.9, 3.6);
+    BodyOccluder(occluders, pose, -1.2, l - 2.5, w, 0.9, 3.6);
   }
   if (beacons) Beacons(mesh, pose, 0.5 * l - 1.15, w, bus ? 3.1 : 2.8, cls, frame);
   mesh.SetMaterial({225, 225, 210}, cls, Shading::kNightGlow);
@@ -1274,14 +1324,15 @@ void Bicycle(MeshBuilder& mesh, const ActorView& actor, SemanticClass cls) {
 }
 
 // Vehicles by subtype; plain kCar (the default) by size, for sources that give no subtype.
-void Vehicle(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
+void Vehicle(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame,
+             std::vector<Occluder>* occluders) {
   const bool beacons = actor.subtype == ActorSubtype::kEmergency && actor.lights_on;
   switch (actor.subtype) {
     case ActorSubtype::kBus:
-      LargeVehicle(mesh, actor, true, frame, beacons);
+      LargeVehicle(mesh, actor, true, frame, beacons, occluders);
       return;
     case ActorSubtype::kTruck:
-      LargeVehicle(mesh, actor, false, frame, beacons);
+      LargeVehicle(mesh, actor, false, frame, beacons, occluders);
       return;
     case ActorSubtype::kBicycle:
       Bicycle(mesh, actor, SemanticClass::kBicycle);
@@ -1291,25 +1342,25 @@ void Vehicle(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
       return;
     case ActorSubtype::kEmergency:
       if (actor.length >= 7.0) {
-        LargeVehicle(mesh, actor, false, frame, beacons);
+        LargeVehicle(mesh, actor, false, frame, beacons, occluders);
       } else {
-        Car(mesh, actor, SemanticClass::kCar, frame, beacons);
+        Car(mesh, actor, SemanticClass::kCar, frame, beacons, occluders);
       }
       return;
     case ActorSubtype::kVan:
-      Car(mesh, actor, SemanticClass::kCar, frame, false);
+      Car(mesh, actor, SemanticClass::kCar, frame, false, occluders);
       return;
     default:
       break;
   }
   if (actor.length >= 10.0) {
-    LargeVehicle(mesh, actor, true, frame, false);
+    LargeVehicle(mesh, actor, true, frame, false, occluders);
   } else if (actor.length >= 7.0) {
-    LargeVehicle(mesh, actor, false, frame, false);
+    LargeVehicle(mesh, actor, false, frame, false, occluders);
   } else if (actor.length < 2.5) {
     Bicycle(mesh, actor, SemanticClass::kBicycle);
   } else {
-    Car(mesh, actor, SemanticClass::kCar, frame, false);
+    Car(mesh, actor, SemanticClass::kCar, frame, false, occluders);
   }
 }
 
@@ -1359,7 +1410,8 @@ void Sign(MeshBuilder& mesh, const Pose2& pose, bool stop) {
   (void)n;
 }
 
-void StaticActor(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame) {
+void StaticActor(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame,
+                 std::vector<Occluder>* occluders) {
   switch (actor.subtype) {
     case ActorSubtype::kCone:
       Cone(mesh, actor.pose, std::clamp(actor.height, 0.3, 1.2));
@@ -1373,7 +1425,7 @@ void StaticActor(MeshBuilder& mesh, const ActorView& actor, std::uint64_t frame)
     case ActorSubtype::kParkedCar: {
       ActorView parked = actor;
       parked.velocity = {};
-      Car(mesh, parked, SemanticClass::kCar, frame, false);
+      Car(mesh, parked, SemanticClass::kCar, frame, false, occluders);
       return;
     }
     case ActorSubtype::kAccident:
@@ -1649,17 +1701,18 @@ void BuildDynamicScene(const SceneSnapshot& snapshot, DynamicScene& out) {
   mesh.vertices().swap(out.vertices);
   mesh.Clear();
   out.objects.clear();
+  out.occluders.clear();
   for (const ActorView& actor : snapshot.actors) {
     const std::size_t first = mesh.vertices().size();
     switch (actor.kind) {
       case ActorKind::kVehicle:
-        Vehicle(mesh, actor, snapshot.frame);
+        Vehicle(mesh, actor, snapshot.frame, &out.occluders);
         break;
       case ActorKind::kPedestrian:
         Person(mesh, actor.pose, actor.id, SemanticClass::kPedestrian, 0.0);
         break;
       case ActorKind::kStatic:
-        StaticActor(mesh, actor, snapshot.frame);
+        StaticActor(mesh, actor, snapshot.frame, &out.occluders);
         break;
     }
     CloseRange(out, mesh, first);
