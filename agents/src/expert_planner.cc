@@ -78,8 +78,9 @@ VehicleControl ExpertPlanner::Step(const Observation& route_observation) {
     PlanBypass(observation, observation.time - held_since_ >= params_.bypass_hold_time);
   }
   const double speed = ego.forward_speed();
-  const double route_speed = std::min(follower_.CurveSpeed(route, 30.0, 1e9),
-                                      expert::SpanCurveSpeed(route, follower_.index()));
+  const double limit_speed = follower_.CurveSpeed(route, 30.0, 1e9);  // limits only, 30 m ahead
+  const double route_speed =
+      std::min(limit_speed, expert::SpanCurveSpeed(route, follower_.index()));
   double desired_speed = route_speed;
   if (bypass_.offset != 0.0) {
     // Pulling out from close behind the obstacle: slowly, so the car turns within the ramp.
@@ -118,7 +119,7 @@ VehicleControl ExpertPlanner::Step(const Observation& route_observation) {
   if (gap_.committed) desired_speed = std::max(desired_speed, gap_.keep_speed);
   if (gap_.committed && gap_.brisk_curves) {
     desired_speed = std::max(
-        desired_speed, std::min({follower_.CurveSpeed(route, 30.0, 1e9),
+        desired_speed, std::min({limit_speed,
                                  expert::SpanCurveSpeed(route, follower_.index(), 30.0,
                                                         expert::kBriskCurveLateralAcceleration),
                                  emergency_wait_speed_}));

@@ -432,17 +432,16 @@ void SumoTraffic::KeepClearOfEgo() {
   for (const ActorView& car : actors_) {
     const double speed = Norm(car.velocity);
     if (speed < kMovingGuard) continue;
-    // The ego's nearest corner-to-bumper distance along the car's heading, if it overlaps the
-    // car's lane-wide corridor straight ahead.
+    // The ego's half extents across and along the car's heading (its box turned by the
+    // relative heading): it is ahead when it overlaps the car's corridor straight ahead.
+    const double across_share = std::abs(std::sin(ego_.pose.heading - car.pose.heading));
+    const double along_share = std::abs(std::cos(ego_.pose.heading - car.pose.heading));
+    const double ego_across = across_share * ego_.length / 2.0 + along_share * ego_.width / 2.0;
+    const double ego_along = along_share * ego_.length / 2.0 + across_share * ego_.width / 2.0;
     const Vec2 local = car.pose.ToLocal(ego_.pose.position);
-    const double reach =
-        std::abs(std::sin(ego_.pose.heading - car.pose.heading)) * ego_.length / 2.0 +
-        std::abs(std::cos(ego_.pose.heading - car.pose.heading)) * ego_.width / 2.0;
-    if (std::abs(local.y) > car.width / 2.0 + reach) continue;
-    const double along =
-        std::abs(std::cos(ego_.pose.heading - car.pose.heading)) * ego_.length / 2.0 +
-        std::abs(std::sin(ego_.pose.heading - car.pose.heading)) * ego_.width / 2.0;
-    const double gap = local.x - car.length / 2.0 - along;
+    if (std::abs(local.y) > car.width / 2.0 + ego_across) continue;
+    // m between the car's front and the ego; a little below 0 still counts (already touching).
+    const double gap = local.x - car.length / 2.0 - ego_along;
     const double stopping = speed * speed / (2.0 * kGuardBraking) + kGuardGap;
     if (gap < -0.5 || gap > stopping) continue;
     const double safe = std::sqrt(2.0 * kGuardBraking * std::max(gap - kGuardGap, 0.0));
